@@ -1,0 +1,57 @@
+# crackkit top-level Makefile: set-up, build, and the whole pipeline as file
+# rules, so `make` rebuilds only what changed and any intermediate can be
+# inspected, edited or swapped. Safe under make -j.
+.DELETE_ON_ERROR:
+SHELL := /bin/bash
+
+BUILD    ?= build
+PREFIX   ?= /usr/local
+SANITIZE ?=
+JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
+BIN      := $(BUILD)/bin
+OUT      ?= out
+
+ifneq ($(SANITIZE),)
+  BUILD := build-san
+  BIN   := $(BUILD)/bin
+  CMAKE_EXTRA := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCRACKKIT_SANITIZE=$(SANITIZE)
+endif
+
+.PHONY: all deps configure build test demo lib bench install clean fuzz help
+all: build
+
+help:
+	@echo "make deps | build | test | demo | lib | bench | install PREFIX=... | clean"
+
+deps:
+	@bash scripts/deps.sh
+
+$(BUILD)/build.ninja: | deps
+	cmake -S . -B $(BUILD) -G Ninja $(CMAKE_EXTRA) >/dev/null
+
+configure: $(BUILD)/build.ninja
+
+build: deps $(BUILD)/build.ninja
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 1500
+
+bench: build
+	@mkdir -p $(OUT)/bench
+	bash bench/run.sh $(BIN) $(OUT)/bench
+
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+clean:
+	rm -rf build build-san $(OUT)
+
+# ---------------------------------------------------------------------------
+# The pattern library and the demo: run after `build` by a second make, so the
+# tools exist before any rule that uses them is considered.
+lib: build
+	$(MAKE) --no-print-directory -f mk/pipeline.mk BIN=$(BIN) OUT=$(OUT) library
+
+demo: build
+	$(MAKE) --no-print-directory -f mk/pipeline.mk BIN=$(BIN) OUT=$(OUT) demo

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages crackkit needs (see ../shared/ENVIRONMENT.md).
+# Idempotent: asks dpkg first and only runs apt-get when something is missing.
+set -euo pipefail
+pkgs=(cmake ninja-build g++ pkg-config
+  libopenimageio-dev openimageio-tools libopencv-core-dev
+  libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+  libopenmesh-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libglfw3-dev libgl-dev libglew-dev xvfb xauth mesa-utils libosmesa6-dev
+  libcli11-dev libgtest-dev libbenchmark-dev)
+missing=()
+for p in "${pkgs[@]}"; do
+  st=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [ "$st" = installed ] || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "deps: installing ${#missing[@]} missing package(s): ${missing[*]}" >&2
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then SUDO=sudo; else
+    echo "deps: error: not root and these packages are missing: ${missing[*]}" >&2
+    echo "deps: run as root: apt-get install -y ${missing[*]}" >&2
+    exit 2
+  fi
+else SUDO=; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

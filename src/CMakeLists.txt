@@ -1,0 +1,32 @@
+# One shared library folder, split into components so a tool links (and a
+# build compiles) only what it uses: the CGAL-heavy parts stay out of the
+# small tools. Headers of every concern live in src/crackkit/.
+set(CRACKKIT_VERSION_STRING ${PROJECT_VERSION})
+configure_file(crackkit/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/gen/crackkit/version.hpp @ONLY)
+
+function(crackkit_component name)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(srcs)
+    add_library(crackkit_${name} STATIC ${srcs})
+    set(scope PUBLIC)
+  else()  # a component whose issue has not landed yet
+    add_library(crackkit_${name} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  target_include_directories(crackkit_${name} ${scope} ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gen)
+  target_link_libraries(crackkit_${name} ${scope} ${ARGN})
+endfunction()
+
+# core: errors, files, JSON, RNG, CLI, images, meshes and their IO, drawing.
+crackkit_component(core nlohmann_json::nlohmann_json CLI11::CLI11 OpenImageIO::OpenImageIO
+  OpenMeshCore TinyGLTF::TinyGLTF Threads::Threads)
+target_compile_definitions(crackkit_core PUBLIC _USE_MATH_DEFINES)
+# grow: crackgrow + cracklayer.
+crackkit_component(grow crackkit_core)
+# cells: enclose, volumize (CGAL arrangements), mesh (CGAL CDT), library.
+crackkit_component(cells crackkit_core CGAL::CGAL)
+# fracture: placement, clipping, sealing, pieces.
+crackkit_component(fracture crackkit_cells crackkit_core CGAL::CGAL)
+# view: the viewer's logic that needs no window (camera, picking, simulation),
+# so it can be unit-tested; the GLFW/OpenGL program is tools/crackview.
+crackkit_component(view crackkit_fracture crackkit_cells crackkit_core)

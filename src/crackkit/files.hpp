@@ -1,0 +1,44 @@
+// File input and atomic output (DESIGN.md §3.3-3.4): "-" is stdin/stdout, named
+// "<stdin>"/"<stdout>" in messages; a target is never left half-written.
+#pragma once
+#include <string>
+#include <string_view>
+
+namespace crackkit {
+
+// "-" -> "<stdin>", anything else unchanged.
+std::string display_name(const std::string& path);
+
+// Whole file (or stdin for "-"); throws Error(BadInput) naming the file.
+std::string read_file(const std::string& path);
+
+// Writes bytes to a temporary file beside `path`, checks every write and the
+// close, fsyncs, renames over `path`; on any failure removes the temporary and
+// throws Error(CannotWrite). "-" writes stdout.
+void write_file_atomic(const std::string& path, std::string_view bytes);
+
+// For libraries that insist on writing a path themselves (OIIO, tinygltf):
+// hand them temp_path(), then commit(). The destructor removes the temporary
+// unless commit() succeeded.
+class AtomicOutput {
+ public:
+  explicit AtomicOutput(std::string path);
+  ~AtomicOutput();
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+  const std::string& temp_path() const { return temp_; }
+  const std::string& path() const { return path_; }
+  void commit();  // rename temp -> path; throws Error(CannotWrite)
+
+ private:
+  std::string path_, temp_;
+  bool committed_ = false;
+};
+
+// Refuses (Error(Usage)) writing `output` when it is the same file as `input`.
+void check_not_same_file(const std::string& input, const std::string& output);
+
+// Extension of a path, lower-cased, without the dot ("obj", "glb"); "" if none.
+std::string extension_lower(const std::string& path);
+
+}  // namespace crackkit

@@ -1,0 +1,74 @@
+// Triangle meshes as the toolchain passes them around, and their file IO.
+// Readers: OBJ/OFF/PLY/STL through OpenMesh, glTF/GLB through tinygltf (all
+// triangle primitives of the default scene, node transforms applied).
+// Writers: OBJ (+ .mtl) and glTF/GLB.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "crackkit/json.hpp"
+#include "crackkit/vec.hpp"
+
+namespace crackkit {
+
+struct Material {
+  std::string name = "default";
+  std::array<double, 4> base_color{0.8, 0.8, 0.8, 1.0};  // linear RGBA
+  std::string base_color_texture;                         // path/URI, may be empty
+};
+
+// Indexed triangles with per-vertex attributes (vertices are split where
+// attributes differ, as glTF does). normals/uvs are either empty or the same
+// size as positions. tri_material[i] indexes materials; materials is never
+// empty once a reader returns.
+struct Mesh {
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;
+  std::vector<Vec2> uvs;
+  std::vector<std::array<uint32_t, 3>> triangles;
+  std::vector<int> tri_material;
+  std::vector<Material> materials;
+
+  bool has_normals() const { return !normals.empty(); }
+  bool has_uvs() const { return !uvs.empty(); }
+};
+
+// One named part of a multi-object file (OBJ "o name", glTF node).
+struct NamedMesh {
+  std::string name;
+  Mesh mesh;
+  Json extras = Json::object();  // written into glTF node extras
+  Vec3 translation;              // glTF node translation (mesh is relative to it)
+};
+
+// Reads any supported format, chosen by extension. Throws Error(BadInput)
+// naming the file: unreadable, unknown extension, empty mesh, no triangle
+// primitives, index out of range, non-finite coordinates.
+Mesh read_mesh(const std::string& path);
+
+// Checks the invariants above; throws Error(BadInput, file, what).
+void validate_mesh(const Mesh& m, const std::string& file);
+
+// Writes one or several named meshes. Format by extension: .obj (+ .mtl
+// beside it when there are materials), .gltf (embedded buffer), .glb.
+// Atomic (files.hpp); deterministic bytes. `header_comments` go into OBJ "#"
+// lines and glTF asset.extras.
+void write_meshes(const std::string& path, const std::vector<NamedMesh>& parts,
+                  const std::vector<std::string>& header_comments = {});
+
+// Geometry measures used by tests and tools (double precision).
+double signed_volume(const Mesh& m);
+double surface_area(const Mesh& m);
+struct Bounds {
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  bool empty() const { return lo.x > hi.x; }
+};
+Bounds bounds(const Mesh& m);
+
+// Closed, consistently oriented 2-manifold after welding coincident positions
+// (attribute seams do not count as boundary).
+bool is_closed_manifold(const Mesh& m);
+
+}  // namespace crackkit

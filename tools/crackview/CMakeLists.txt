@@ -1,0 +1,8 @@
+find_package(glfw3 REQUIRED)
+find_package(OpenGL REQUIRED)
+find_package(GLEW REQUIRED)
+file(GLOB view_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(crackview ${view_srcs})
+target_link_libraries(crackview PRIVATE crackkit_view crackkit_fracture crackkit_cells crackkit_core glfw OpenGL::GL GLEW::GLEW)
+set_target_properties(crackview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+install(TARGETS crackview RUNTIME DESTINATION bin)
