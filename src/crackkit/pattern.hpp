@@ -1,0 +1,52 @@
+// Crack patterns and the crack library in memory: what crackmesh writes and
+// fracture / crackview read (docs/formats.md, docs/format-cells.md).
+// Implemented in src/cells/ (the component that writes them).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "crackkit/mesh.hpp"
+#include "crackkit/vec.hpp"
+
+namespace crackkit {
+
+// One closed crack volume in pattern space (impact at the origin, surface at
+// z = 0, depth along -z; one unit = the grid's width).
+struct PatternVolume {
+  int id = 0;
+  Mesh mesh;  // closed, outward-oriented triangles (positions only)
+  double volume = 0;
+  Vec3 centroid;
+  std::vector<int> neighbours;
+};
+
+struct Pattern {
+  std::string path;      // PATTERN.json as given
+  std::string texture;   // texture name (file stem), e.g. "fig35"
+  std::string material;  // material name, e.g. "glass"
+  Vec2 impact_uv;        // impact in texture (u, v), [0,1]^2
+  double depth = 0;      // slab depth (pattern units)
+  std::vector<double> layer_depths;
+  Bounds extent;         // pattern-space bounding box of all volumes
+  std::vector<PatternVolume> volumes;
+};
+
+// Reads PATTERN.json and the OBJ it names; checks format/version and that
+// every volume's triangle range is inside the OBJ. Throws Error(BadInput).
+Pattern read_pattern(const std::string& pattern_json);
+
+struct LibraryEntry {
+  std::string texture, material;
+  Vec2 impact;          // (u, v)
+  std::string pattern;  // path to PATTERN.json, resolved against library.json's folder
+};
+
+struct Library {
+  std::string path;
+  std::vector<LibraryEntry> entries;
+};
+
+// Reads library.json (crackkit.library); resolves entry paths. Throws Error(BadInput).
+Library read_library(const std::string& path);
+
+}  // namespace crackkit
