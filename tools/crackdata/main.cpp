@@ -1,9 +1,71 @@
-// crackdata: not built yet. Its issue brings the real stage; until then it refuses
-// to run (exit 2) instead of pretending to work.
+// crackdata: regenerates the bundled data (data/textures, data/meshes)
+// deterministically, so the committed files can be checked and remade:
+//   crackdata textures data/textures
+//   crackdata meshes data/meshes
+#include <filesystem>
+#include <iostream>
+#include <set>
+
 #include "crackkit/cli.hpp"
 #include "crackkit/error.hpp"
+#include "textures.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string list_textures() {
+  std::string s;
+  for (const auto& t : crackdata::textures()) {
+    std::string f = t.file;
+    s += "  " + f + std::string(f.size() < 12 ? 12 - f.size() : 1, ' ') + t.what + "\n";
+  }
+  return s;
+}
+
+void write_item(const crackdata::TextureSpec& t, const std::string& path) { crackdata::write_png(path, t.make()); }
+
+// Makes every item of `names` whose file is in `only` (all when empty) in dir.
+template <class Items>
+void make_all(const crackkit::Tool& tool, const Items& items, const std::string& dir,
+              const std::vector<std::string>& only) {
+  std::set<std::string> known, wanted(only.begin(), only.end());
+  for (const auto& it : items) known.insert(it.file);
+  for (const auto& w : wanted)
+    if (!known.count(w)) crackkit::fail_usage("--only " + w + ": no such file (see crackdata list)");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) crackkit::fail_write(dir, "output directory does not exist");
+  for (const auto& it : items) {
+    if (!wanted.empty() && !wanted.count(it.file)) continue;
+    std::string path = (fs::path(dir) / it.file).string();
+    write_item(it, path);
+    tool.info("wrote " + path);
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  crackkit::Tool tool("crackdata", "crackdata (stage not implemented yet: running it exits 2)");
-  return tool.run(argc, argv, [] { crackkit::fail_usage("this stage is not implemented yet"); });
+  crackkit::Tool tool("crackdata", "Regenerates crackkit's bundled data deterministically (same program, same bytes).");
+  auto& app = tool.app();
+  app.require_subcommand(1, 1);
+  app.fallthrough();  // -v, -q after the subcommand too
+  std::string tex_dir;
+  std::vector<std::string> tex_only;
+  auto* tex = app.add_subcommand("textures", "Write the strength textures (PNG, white = weak) into OUTDIR");
+  tex->add_option("OUTDIR", tex_dir, "Existing directory to write into (the bundled set: data/textures)")->required();
+  tex->add_option("--only", tex_only, "Write only these file names (repeatable)");
+  auto* list = app.add_subcommand("list", "List the files each subcommand writes, one per line with what it is");
+  app.footer("\nTextures (crackdata textures OUTDIR):\n" + list_textures() +
+             "\nRegenerate the bundled set (identical bytes):\n"
+             "  crackdata textures data/textures\n" +
+             "\nExit codes:\n  0  success\n  1  bad input data or geometry\n"
+             "  2  usage error (bad option, out-of-range value)\n  4  cannot write output\n");
+  return tool.run(argc, argv, [&] {
+    if (tex->parsed()) {
+      make_all(tool, crackdata::textures(), tex_dir, tex_only);
+    } else if (list->parsed()) {
+      std::cout << "textures:\n" << list_textures();
+    }
+  });
 }
