@@ -7,7 +7,8 @@ pkgs=(cmake ninja-build g++ pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libopenmesh-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libglfw3-dev libgl-dev libglew-dev xvfb xauth mesa-utils libosmesa6-dev
-  libcli11-dev libgtest-dev libbenchmark-dev)
+  libcli11-dev libgtest-dev libbenchmark-dev
+  libimgui-dev)
 missing=()
 for p in "${pkgs[@]}"; do
   st=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
