@@ -18,6 +18,9 @@ struct PatternVolume {
   double volume = 0;
   Vec3 centroid;
   std::vector<int> neighbours;
+  int first_triangle = 0;  // its range in the OBJ's face order (PATTERN.json "triangles")
+  int triangle_count = 0;
+  bool outside = false;    // touches the uncracked rest of the object (the enclosure's boundary)
 };
 
 struct Pattern {
@@ -29,6 +32,10 @@ struct Pattern {
   std::vector<double> layer_depths;
   Bounds extent;         // pattern-space bounding box of all volumes
   std::vector<PatternVolume> volumes;
+  std::string obj;             // the OBJ, resolved against PATTERN.json's folder
+  std::string texture_sha256;  // of the strength texture the pattern grew on
+  int grid_w = 0, grid_h = 0;  // the grid it grew on (one pattern unit = grid_w - 1 node steps)
+  std::string mode;            // crackenclose mode: clockwise, rect or extend
 };
 
 // Reads PATTERN.json and the OBJ it names; checks format/version and that
