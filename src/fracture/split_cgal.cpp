@@ -1,0 +1,349 @@
+// The geometric core of fracture: split the target by each crack volume and
+// pick the parts (report §4.5 "clipping", done with CGAL's corefinement so
+// every case of the report's Clip1/Clip2/Clip3 — one, two or three corners
+// inside, edges crossing several walls — is handled by exact predicates).
+//
+// Why not CGAL's corefine_and_compute_intersection on the whole target per
+// volume (the naive baseline, naive_cgal.cpp)? Its cost is O(n) per volume
+// (it copies, boxes and traverses the whole target), so k volumes cost O(k n).
+// Here each volume is corefined only with the target triangles whose boxes
+// meet its box (one Box_intersection_d pass finds them all), and the parts
+// are picked by flood fill + point-in-volume tests. The result is the same
+// set of triangles the boolean would give: the local patch carries every
+// intersection curve (a triangle that meets the volume has a box meeting the
+// volume's box), and the patch's border lies outside the volume's box.
+//
+// Kept in one stable file: ~90 s to compile.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <unordered_map>
+
+#include "crackkit/error.hpp"
+#include "crackkit/fracture_split.hpp"
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace crackkit::fracture_detail {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P3 = K::Point_3;
+using SM = CGAL::Surface_mesh<P3>;
+using VD = SM::Vertex_index;
+using FD = SM::Face_index;
+using HD = SM::Halfedge_index;
+using ED = SM::Edge_index;
+using Clock = std::chrono::steady_clock;
+
+double secs(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+
+struct PosHash {
+  size_t operator()(const Vec3& p) const {
+    auto h = [](double d) {
+      uint64_t u;
+      d = d == 0 ? 0.0 : d;  // -0 == +0
+      std::memcpy(&u, &d, 8);
+      return u;
+    };
+    uint64_t x = h(p.x) * 0x9E3779B97F4A7C15ULL;
+    x ^= h(p.y) + 0x7F4A7C159E3779B9ULL + (x << 6) + (x >> 2);
+    x ^= h(p.z) * 0xC2B2AE3D27D4EB4FULL + (x << 6) + (x >> 2);
+    return static_cast<size_t>(x ^ (x >> 31));
+  }
+};
+
+// Builds a Surface_mesh from triangles of `src` (a subset `faces`, or all).
+// A subset of a manifold mesh may pinch at a vertex; Surface_mesh cannot hold
+// that, so such a face gets its own copy of the vertex (same coordinates; the
+// welding later joins them again). Pinches lie on the subset's border, which
+// is outside the volume's box, so the copies never meet an intersection.
+// f:src holds the source triangle (>= 0) or -(1 + volume face).
+void build_mesh(const GeoMesh& src, const std::vector<uint32_t>* faces, bool as_cap, SM& out,
+                const std::string& what) {
+  auto fsrc = out.add_property_map<FD, int>("f:src", 0).first;
+  std::vector<VD> vmap(src.points.size(), SM::null_vertex());
+  auto vertex = [&](uint32_t i) {
+    if (vmap[i] == SM::null_vertex()) vmap[i] = out.add_vertex(P3(src.points[i].x, src.points[i].y, src.points[i].z));
+    return vmap[i];
+  };
+  size_t n = faces ? faces->size() : src.tris.size();
+  std::vector<uint32_t> failed;
+  auto add = [&](uint32_t t, bool duplicate) {
+    const auto& tri = src.tris[t];
+    VD a, b, c;
+    if (duplicate) {
+      auto nv = [&](uint32_t i) { return out.add_vertex(P3(src.points[i].x, src.points[i].y, src.points[i].z)); };
+      a = nv(tri[0]), b = nv(tri[1]), c = nv(tri[2]);
+    } else {
+      a = vertex(tri[0]), b = vertex(tri[1]), c = vertex(tri[2]);
+    }
+    FD f = out.add_face(a, b, c);
+    if (f == SM::null_face()) return false;
+    fsrc[f] = as_cap ? -(1 + static_cast<int>(t)) : static_cast<int>(t);
+    return true;
+  };
+  for (size_t k = 0; k < n; ++k) {
+    uint32_t t = faces ? (*faces)[k] : static_cast<uint32_t>(k);
+    if (!add(t, false)) failed.push_back(t);
+  }
+  // Retry once in the other order (add_face can fail only for the order), then copy vertices.
+  std::vector<uint32_t> still;
+  for (uint32_t t : failed)
+    if (!add(t, false)) still.push_back(t);
+  if (!still.empty() && as_cap)
+    fail_input("", what + " is not an oriented 2-manifold (" + std::to_string(still.size()) + " triangles do not fit)");
+  for (uint32_t t : still) add(t, true);
+  (void)what;
+}
+
+// Tracks which input triangle every sub-triangle of a corefined mesh lies in.
+struct SourceVisitor : PMP::Corefinement::Default_visitor<SM> {
+  int current1 = 0, current2 = 0;
+  SM* m1 = nullptr;
+  void before_subface_creations(FD f_old, SM& tm) {
+    auto p = tm.property_map<FD, int>("f:src").first;
+    (&tm == m1 ? current1 : current2) = p[f_old];
+  }
+  void after_subface_created(FD f_new, SM& tm) {
+    auto p = tm.property_map<FD, int>("f:src").first;
+    p[f_new] = &tm == m1 ? current1 : current2;
+  }
+};
+
+// Connected regions of faces that do not cross constrained edges.
+std::vector<int> regions(const SM& m, const SM::Property_map<ED, bool>& constrained, int& count) {
+  std::vector<int> reg(m.number_of_faces() + m.number_of_removed_faces(), -1);
+  count = 0;
+  std::vector<FD> stack;
+  for (FD f : m.faces()) {
+    if (reg[f] >= 0) continue;
+    reg[f] = count;
+    stack.push_back(f);
+    while (!stack.empty()) {
+      FD g = stack.back();
+      stack.pop_back();
+      for (HD h : CGAL::halfedges_around_face(m.halfedge(g), m)) {
+        if (constrained[m.edge(h)]) continue;
+        HD o = m.opposite(h);
+        if (m.is_border(o)) continue;
+        FD n = m.face(o);
+        if (reg[n] < 0) {
+          reg[n] = count;
+          stack.push_back(n);
+        }
+      }
+    }
+    ++count;
+  }
+  return reg;
+}
+
+// A point strictly inside the largest face of each region, and that face's normal.
+struct Sample {
+  P3 point;
+  K::Vector_3 normal;
+  double area = -1;
+};
+std::vector<Sample> region_samples(const SM& m, const std::vector<int>& reg, int count) {
+  std::vector<Sample> s(count);
+  for (FD f : m.faces()) {
+    HD h = m.halfedge(f);
+    const P3& a = m.point(m.source(h));
+    const P3& b = m.point(m.target(h));
+    const P3& c = m.point(m.target(m.next(h)));
+    K::Vector_3 n = CGAL::cross_product(b - a, c - a);
+    double area = std::sqrt(n.squared_length());
+    Sample& r = s[reg[f]];
+    if (area > r.area) {
+      r.area = area;
+      r.point = P3((a.x() + b.x() + c.x()) / 3, (a.y() + b.y() + c.y()) / 3, (a.z() + b.z() + c.z()) / 3);
+      r.normal = n / area;
+    }
+  }
+  return s;
+}
+
+// Welds triangles into a GeoMesh by exact coordinates.
+struct Welder {
+  GeoMesh* out;
+  std::unordered_map<Vec3, uint32_t, PosHash> index;
+  uint32_t vertex(const Vec3& p) {
+    auto [it, fresh] = index.try_emplace(p, static_cast<uint32_t>(out->points.size()));
+    if (fresh) out->points.push_back(p);
+    return it->second;
+  }
+  uint32_t vertex(const P3& p) { return vertex(Vec3{p.x(), p.y(), p.z()}); }
+};
+
+struct Box3 {
+  double lo[3], hi[3];
+};
+Box3 box_of(const GeoMesh& m) {
+  Box3 b{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
+  for (const Vec3& p : m.points)
+    for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
+  return b;
+}
+
+}  // namespace
+
+std::vector<SplitPart> split_by_volumes(const GeoMesh& target, bool target_closed, bool caps,
+                                        const std::vector<SplitVolume>& volumes, SplitTimings* timings) {
+  SplitTimings tm_local;
+  SplitTimings& T = timings ? *timings : tm_local;
+  caps = caps && target_closed;
+  auto t0 = Clock::now();
+
+  // One Box_intersection_d pass: which target triangles meet which volume's box.
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, uint32_t>;
+  std::vector<Box> tboxes, vboxes;
+  tboxes.reserve(target.tris.size());
+  for (uint32_t t = 0; t < target.tris.size(); ++t) {
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) {
+      const auto& tr = target.tris[t];
+      double a = target.points[tr[0]][k], b = target.points[tr[1]][k], c = target.points[tr[2]][k];
+      lo[k] = std::min({a, b, c});
+      hi[k] = std::max({a, b, c});
+    }
+    tboxes.emplace_back(lo, hi, t);
+  }
+  for (uint32_t v = 0; v < volumes.size(); ++v) {
+    Box3 b = box_of(volumes[v].mesh);
+    vboxes.emplace_back(b.lo, b.hi, v);
+  }
+  Box3 tbox = box_of(target);
+  std::vector<std::vector<uint32_t>> patch(volumes.size());
+  CGAL::box_intersection_d(tboxes.begin(), tboxes.end(), vboxes.begin(), vboxes.end(),
+                           [&](const Box& t, const Box& v) { patch[v.info()].push_back(t.info()); });
+  for (auto& p : patch) std::sort(p.begin(), p.end());  // deterministic order, independent of the box algorithm
+  T.select += secs(t0);
+
+  // The whole target as a Surface_mesh, only when caps need point-in-target tests.
+  std::unique_ptr<SM> whole;
+  std::unique_ptr<CGAL::Side_of_triangle_mesh<SM, K>> inside_target;
+  auto target_side = [&](const P3& p) {
+    if (!inside_target) {
+      auto tb = Clock::now();
+      whole = std::make_unique<SM>();
+      build_mesh(target, nullptr, false, *whole, "the target");
+      inside_target = std::make_unique<CGAL::Side_of_triangle_mesh<SM, K>>(*whole);
+      T.build += secs(tb);
+    }
+    return (*inside_target)(p);
+  };
+
+  std::vector<SplitPart> parts;
+  for (uint32_t vi = 0; vi < volumes.size(); ++vi) {
+    const SplitVolume& vol = volumes[vi];
+    auto tb = Clock::now();
+    SM pm, vm;
+    build_mesh(target, &patch[vi], false, pm, "the target");
+    build_mesh(vol.mesh, nullptr, true, vm, "crack volume " + std::to_string(vi));
+    auto pcon = pm.add_property_map<ED, bool>("e:c", false).first;
+    auto vcon = vm.add_property_map<ED, bool>("e:c", false).first;
+    T.build += secs(tb);
+
+    auto tc = Clock::now();
+    if (!patch[vi].empty()) {
+      SourceVisitor vis;
+      vis.m1 = &pm;
+      try {
+        PMP::corefine(pm, vm,
+                      CGAL::parameters::visitor(vis).edge_is_constrained_map(pcon).throw_on_self_intersection(true),
+                      CGAL::parameters::edge_is_constrained_map(vcon));
+      } catch (const PMP::Corefinement::Self_intersection_exception&) {
+        fail_input("", "the target self-intersects where crack volume " + std::to_string(vi) +
+                           " cuts it (repair it first, e.g. with PMP::autorefine)");
+      }
+    }
+    T.corefine += secs(tc);
+
+    auto tcl = Clock::now();
+    // Patch regions: inside or outside the volume.
+    int pcount = 0, vcount = 0;
+    std::vector<int> preg = regions(pm, pcon, pcount);
+    std::vector<Sample> psam = region_samples(pm, preg, pcount);
+    std::vector<char> pkeep(pcount, 0);
+    CGAL::Side_of_triangle_mesh<SM, K> inside_vol(vm);
+    for (int r = 0; r < pcount; ++r) {
+      CGAL::Bounded_side s = inside_vol(psam[r].point);
+      if (s == CGAL::ON_BOUNDARY) {
+        // A target face on a wall: it bounds target ∩ volume when the solid
+        // behind it (inside the target) is inside the volume.
+        double eps = 1e-7 * std::sqrt(std::max(psam[r].area, 1e-300));
+        P3 behind = psam[r].point - psam[r].normal * eps;
+        s = inside_vol(behind);
+        if (s == CGAL::ON_BOUNDARY) s = CGAL::ON_UNBOUNDED_SIDE;
+      }
+      bool in = s == CGAL::ON_BOUNDED_SIDE;
+      pkeep[r] = in == vol.keep_inside;
+    }
+    // Volume regions: caps where inside the target.
+    std::vector<char> vkeep;
+    std::vector<int> vreg;
+    if (caps) {
+      vreg = regions(vm, vcon, vcount);
+      std::vector<Sample> vsam = region_samples(vm, vreg, vcount);
+      vkeep.assign(vcount, 0);
+      // A volume whose box misses the target's box is outside it: no test needed.
+      Box3 vb = box_of(vol.mesh);
+      bool disjoint = false;
+      for (int k = 0; k < 3; ++k) disjoint = disjoint || vb.hi[k] < tbox.lo[k] || vb.lo[k] > tbox.hi[k];
+      for (int r = 0; r < vcount && !disjoint; ++r)
+        vkeep[r] = target_side(vsam[r].point) == CGAL::ON_BOUNDED_SIDE;  // on a target face: no cap
+    }
+    T.classify += secs(tcl);
+
+    auto ta = Clock::now();
+    SplitPart part;
+    part.volume = static_cast<int>(vi);
+    Welder w{&part.mesh, {}};
+    auto fsrc_p = pm.property_map<FD, int>("f:src").first;
+    auto fsrc_v = vm.property_map<FD, int>("f:src").first;
+    auto emit = [&](const SM& m, FD f, int src, bool flip) {
+      HD h = m.halfedge(f);
+      uint32_t a = w.vertex(m.point(m.source(h))), b = w.vertex(m.point(m.target(h))),
+               c = w.vertex(m.point(m.target(m.next(h))));
+      if (a == b || b == c || a == c) return;  // collapsed by rounding: drops no area
+      part.mesh.tris.push_back(flip ? std::array<uint32_t, 3>{a, c, b} : std::array<uint32_t, 3>{a, b, c});
+      part.src.push_back(src);
+    };
+    if (!vol.keep_inside) {
+      // The rest: every target triangle the volume's box misses, as it is.
+      std::vector<char> in_patch(target.tris.size(), 0);
+      for (uint32_t t : patch[vi]) in_patch[t] = 1;
+      part.mesh.points.reserve(target.points.size());
+      part.mesh.tris.reserve(target.tris.size());
+      for (uint32_t t = 0; t < target.tris.size(); ++t) {
+        if (in_patch[t]) continue;
+        const auto& tr = target.tris[t];
+        part.mesh.tris.push_back({w.vertex(target.points[tr[0]]), w.vertex(target.points[tr[1]]),
+                                  w.vertex(target.points[tr[2]])});
+        part.src.push_back(static_cast<int>(t));
+      }
+    }
+    for (FD f : pm.faces())
+      if (pkeep[preg[f]]) emit(pm, f, fsrc_p[f], false);
+    size_t before_caps = part.mesh.tris.size();
+    if (caps)
+      for (FD f : vm.faces())
+        if (vkeep[vreg[f]]) emit(vm, f, fsrc_v[f], !vol.keep_inside);
+    part.cap_triangles = part.mesh.tris.size() - before_caps;
+    T.assemble += secs(ta);
+    if (!part.mesh.tris.empty()) parts.push_back(std::move(part));
+  }
+  return parts;
+}
+
+}  // namespace crackkit::fracture_detail
