@@ -1,0 +1,200 @@
+// Materials: how texture strength becomes force spent, meander and branching.
+// The bundled data/materials/*.json hold exactly these values (tests/unit/grow
+// keeps them identical), so the tools need no data folder at run time.
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "crackkit/error.hpp"
+#include "crackkit/files.hpp"
+#include "crackkit/grow.hpp"
+
+namespace crackkit {
+
+namespace {
+
+std::vector<Material> builtins() {
+  std::vector<Material> v;
+  {
+    // Glass: cheap to crack, long straight runs, many branches (report §5.2).
+    Material m;
+    m.name = "glass";
+    m.description = "brittle and uniform: long, fairly straight cracks that branch often";
+    m.cost = 0.7;
+    m.floor = 0.08;
+    m.meander = 0.12;
+    m.steer = 0.25;
+    m.lookahead = 0.5;
+    m.branch_rate = 6.0;
+    m.branch_weak = 0.55;
+    m.branch_tie = 0.06;
+    m.branch_tie_rate = 3.0;
+    m.branch_share = 0.45;
+    m.branch_min_force = 0.12;
+    m.branch_spacing = 0.025;
+    m.branch_angle = 45.0;
+    m.branch_depth = 5;
+    v.push_back(m);
+  }
+  {
+    Material m;
+    m.name = "ceramic";
+    m.description = "brittle, a little tougher than glass: medium runs, moderate branching";
+    m.cost = 1.1;
+    m.floor = 0.12;
+    m.meander = 0.18;
+    m.steer = 0.3;
+    m.lookahead = 0.5;
+    m.branch_rate = 3.5;
+    m.branch_weak = 0.6;
+    m.branch_tie = 0.04;
+    m.branch_tie_rate = 1.5;
+    m.branch_share = 0.4;
+    m.branch_min_force = 0.18;
+    m.branch_spacing = 0.04;
+    m.branch_angle = 50.0;
+    m.branch_depth = 4;
+    v.push_back(m);
+  }
+  {
+    // Stone: tough and grainy: short, rough cracks that rarely split.
+    Material m;
+    m.name = "stone";
+    m.description = "tough and grainy: short, rough cracks that seldom branch";
+    m.cost = 2.0;
+    m.floor = 0.2;
+    m.meander = 0.3;
+    m.steer = 0.35;
+    m.lookahead = 0.6;
+    m.branch_rate = 1.2;
+    m.branch_weak = 0.7;
+    m.branch_tie = 0.02;
+    m.branch_tie_rate = 0.5;
+    m.branch_share = 0.35;
+    m.branch_min_force = 0.3;
+    m.branch_spacing = 0.08;
+    m.branch_angle = 55.0;
+    m.branch_depth = 2;
+    v.push_back(m);
+  }
+  {
+    // Wood: splits along the grain; crossing it costs several times more.
+    Material m;
+    m.name = "wood";
+    m.description = "fibrous: cracks run along the grain (rows of the texture), crossing it costs 4x";
+    m.cost = 1.2;
+    m.floor = 0.1;
+    m.meander = 0.1;
+    m.steer = 0.12;
+    m.lookahead = 0.5;
+    m.branch_rate = 2.0;
+    m.branch_weak = 0.6;
+    m.branch_tie = 0.03;
+    m.branch_tie_rate = 1.0;
+    m.branch_share = 0.4;
+    m.branch_min_force = 0.2;
+    m.branch_spacing = 0.05;
+    m.branch_angle = 35.0;
+    m.branch_depth = 3;
+    m.grain_angle = 0.0;
+    m.grain_anisotropy = 3.0;
+    v.push_back(m);
+  }
+  return v;
+}
+
+struct Field {
+  const char* key;
+  double Material::*value;
+  double lo, hi;
+  bool lo_open;
+};
+
+const Field kFields[] = {
+    {"cost", &Material::cost, 0, 1e6, true},
+    {"floor", &Material::floor, 0, 1, false},
+    {"meander", &Material::meander, 0, 10, false},
+    {"steer", &Material::steer, 0, 10, false},
+    {"lookahead", &Material::lookahead, 0, 10, false},
+    {"branch_rate", &Material::branch_rate, 0, 1000, false},
+    {"branch_weak", &Material::branch_weak, 0, 1, false},
+    {"branch_tie", &Material::branch_tie, 0, 10, false},
+    {"branch_tie_rate", &Material::branch_tie_rate, 0, 1000, false},
+    {"branch_share", &Material::branch_share, 0, 0.95, true},
+    {"branch_min_force", &Material::branch_min_force, 0, 1e6, false},
+    {"branch_spacing", &Material::branch_spacing, 0, 10, false},
+    {"branch_angle", &Material::branch_angle, 0, 90, true},
+    {"grain_angle", &Material::grain_angle, -360, 360, false},
+    {"grain_anisotropy", &Material::grain_anisotropy, 0, 100, false},
+};
+
+std::string num(double d) {
+  Json j = d;
+  std::string s = dump_canonical(j);
+  while (!s.empty() && s.back() == '\n') s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::string> builtin_material_names() {
+  std::vector<std::string> n;
+  for (const auto& m : builtins()) n.push_back(m.name);
+  return n;
+}
+
+Json material_to_json(const Material& m) {
+  Json j = make_header("crackkit.material", 1, "crackkit");
+  j["name"] = m.name;
+  j["description"] = m.description;
+  for (const Field& f : kFields) j[f.key] = m.*(f.value);
+  j["branch_depth"] = m.branch_depth;
+  return j;
+}
+
+Material material_from_json(const Json& j, const std::string& file) {
+  // A material file is written by hand, so it carries no generator: check the
+  // header here rather than with check_header.
+  if (!j.is_object()) fail_input(file, "expected a JSON object (crackkit.material)");
+  if (!j.contains("format") || !j["format"].is_string() || j["format"] != "crackkit.material")
+    fail_input(file, "not a crackkit.material file (format is " +
+                         (j.contains("format") ? j["format"].dump() : std::string("missing")) + ")");
+  long long version = need_int(j, "version", file);
+  if (version > 1) fail_input(file, "crackkit.material version " + std::to_string(version) + " is newer than 1");
+  if (version < 1) fail_input(file, "version: must be 1");
+  std::set<std::string> known = {"format", "version", "generator", "name", "description", "branch_depth"};
+  for (const Field& f : kFields) known.insert(f.key);
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (!known.count(it.key())) fail_input(file, "unknown field \"" + it.key() + "\"");
+  Material m;
+  m.name = need_string(j, "name", file);
+  if (m.name.empty()) fail_input(file, "name: must not be empty");
+  if (j.contains("description")) m.description = need_string(j, "description", file);
+  for (const Field& f : kFields) {
+    double d = need_number(j, f.key, file);
+    bool low = f.lo_open ? d <= f.lo : d < f.lo;
+    if (low || d > f.hi)
+      fail_input(file, std::string(f.key) + ": " + num(d) + " is outside " + (f.lo_open ? "(" : "[") + num(f.lo) +
+                           ", " + num(f.hi) + "]");
+    m.*(f.value) = d;
+  }
+  long long depth = need_int(j, "branch_depth", file);
+  if (depth < 0 || depth > 16) fail_input(file, "branch_depth: " + std::to_string(depth) + " is outside [0, 16]");
+  m.branch_depth = static_cast<int>(depth);
+  return m;
+}
+
+Material load_material(const std::string& arg) {
+  bool is_file = arg.find('/') != std::string::npos || extension_lower(arg) == "json" || arg == "-";
+  if (!is_file) {
+    for (const auto& m : builtins())
+      if (m.name == arg) return m;
+    std::string names;
+    for (const auto& n : builtin_material_names()) names += (names.empty() ? "" : ", ") + n;
+    fail_usage("--material: unknown material '" + arg + "' (built in: " + names + "; or give a .json file)");
+  }
+  Json j = parse_json(read_file(arg), display_name(arg));
+  return material_from_json(j, display_name(arg));
+}
+
+}  // namespace crackkit
