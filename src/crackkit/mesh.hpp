@@ -22,7 +22,11 @@ struct Material {
 // Indexed triangles with per-vertex attributes (vertices are split where
 // attributes differ, as glTF does). normals/uvs are either empty or the same
 // size as positions. tri_material[i] indexes materials; materials is never
-// empty once a reader returns.
+// empty once a reader returns. Triangles are counter-clockwise seen from
+// outside. UVs follow glTF: (0,0) is the image's top-left corner, v grows
+// downward (row = v * height); the OBJ reader/writer convert from/to OBJ's
+// v-up "vt" (v_obj = 1 - v). Writers accept empty tri_material/materials
+// (no material written).
 struct Mesh {
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;
@@ -48,6 +52,20 @@ struct NamedMesh {
 // primitives, index out of range, non-finite coordinates.
 Mesh read_mesh(const std::string& path);
 
+// The parts of a file in file order: OBJ "o" objects (an unnamed first part
+// for faces before any "o"), glTF nodes that hold a mesh (named after the
+// node, else the mesh), one unnamed part for OFF/PLY/STL. Positions are in
+// file/world space (node transforms applied, translation left at zero);
+// glTF node extras are kept. Each part is validated as read_mesh's result.
+std::vector<NamedMesh> read_mesh_parts(const std::string& path);
+
+// All parts as one mesh (positions + translation), materials merged by
+// identical (name, colour, texture). Triangle order = part order.
+Mesh merge_parts(const std::vector<NamedMesh>& parts);
+
+// The file extensions read_mesh understands, lower case, without dot.
+const std::vector<std::string>& mesh_read_formats();
+
 // Checks the invariants above; throws Error(BadInput, file, what).
 void validate_mesh(const Mesh& m, const std::string& file);
 
@@ -68,7 +86,29 @@ struct Bounds {
 Bounds bounds(const Mesh& m);
 
 // Closed, consistently oriented 2-manifold after welding coincident positions
-// (attribute seams do not count as boundary).
+// (attribute seams do not count as boundary): every undirected edge is used
+// by exactly two triangles, once in each direction, and no triangle is
+// degenerate after welding (two corners at one position).
 bool is_closed_manifold(const Mesh& m);
+
+// The same check with the counts, for messages and tests.
+struct ManifoldReport {
+  size_t welded_vertices = 0;
+  size_t edges = 0;                // undirected, after welding
+  size_t boundary_edges = 0;       // used once
+  size_t nonmanifold_edges = 0;    // used three or more times
+  size_t misoriented_edges = 0;    // used twice in the same direction
+  size_t degenerate_triangles = 0; // two corners welded together
+  bool closed_manifold() const {
+    return boundary_edges == 0 && nonmanifold_edges == 0 && misoriented_edges == 0 && degenerate_triangles == 0 &&
+           edges > 0;
+  }
+  std::string summary() const;  // "12 edges, 0 boundary, ..." for messages
+};
+ManifoldReport check_manifold(const Mesh& m);
+
+// Euler characteristic V - E + F of the welded mesh (2 - 2*genus for one
+// closed orientable component).
+long euler_characteristic(const Mesh& m);
 
 }  // namespace crackkit

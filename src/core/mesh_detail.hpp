@@ -1,0 +1,63 @@
+// Private to src/core/mesh_*.cpp: the per-format readers/writers and the
+// helpers they share. Public API: crackkit/mesh.hpp.
+#pragma once
+#include <charconv>
+#include <map>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "crackkit/mesh.hpp"
+
+namespace crackkit::detail {
+
+// Readers return the file's parts in file order (OBJ "o", glTF nodes with a
+// mesh; one unnamed part for OFF/PLY/STL). Positions are final (transforms
+// applied); the caller validates.
+std::vector<NamedMesh> read_obj(const std::string& path, const std::string& bytes);
+std::vector<NamedMesh> read_openmesh(const std::string& path, const std::string& bytes);  // off, ply, stl
+std::vector<NamedMesh> read_gltf(const std::string& path, const std::string& bytes, bool binary);
+
+void write_obj(const std::string& path, const std::vector<NamedMesh>& parts,
+               const std::vector<std::string>& header_comments);
+void write_gltf(const std::string& path, const std::vector<NamedMesh>& parts,
+                const std::vector<std::string>& header_comments, bool binary);
+
+// Shortest round-trip decimal of a double ("-0" written as "0").
+inline std::string fmt_double(double v) {
+  if (v == 0) v = 0;  // folds -0.0
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+// Builds one Mesh from corners that index shared attribute pools (OBJ style):
+// a vertex is emitted once per distinct (position, uv, normal) index triple,
+// in order of first use, so the output is deterministic.
+class CornerMesh {
+ public:
+  // Pools the corners index (owned by the caller, must outlive add()).
+  CornerMesh(const std::vector<Vec3>* pos, const std::vector<Vec2>* uv, const std::vector<Vec3>* nrm)
+      : pos_(pos), uv_(uv), nrm_(nrm) {}
+  struct Corner {
+    long p = -1, t = -1, n = -1;  // 0-based pool indices, -1 = absent
+  };
+  void add_triangle(const Corner& a, const Corner& b, const Corner& c, int material);
+  bool empty() const { return tris_.empty(); }
+  // any_uv: some corner had a UV (missing ones become (0,0));
+  // normals are kept only when every corner had one.
+  Mesh build(std::vector<Material> materials) const;
+
+ private:
+  uint32_t vertex(const Corner& c);
+  const std::vector<Vec3>* pos_;
+  const std::vector<Vec2>* uv_;
+  const std::vector<Vec3>* nrm_;
+  std::map<std::tuple<long, long, long>, uint32_t> index_;
+  std::vector<Corner> verts_;
+  std::vector<std::array<uint32_t, 3>> tris_;
+  std::vector<int> mats_;
+  bool any_uv_ = false, all_n_ = true;
+};
+
+}  // namespace crackkit::detail

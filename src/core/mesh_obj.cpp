@@ -1,0 +1,396 @@
+// Wavefront OBJ (+ MTL) in and out.
+//
+// Why not OpenMesh's OBJ reader (which OFF/PLY/STL do use): it parses
+// coordinates as float, keeps one normal per vertex (per-corner normals are
+// lost), drops "o" object and "usemtl" material names (it keeps only a Kd
+// colour), and silently skips a "v" line it cannot parse, shifting every later
+// index. crackkit's pattern and piece OBJs rely on all four (double
+// coordinates, one object per volume, per-corner attributes, material names),
+// so OBJ is read here: only v, vt, vn, f, o, usemtl and mtllib matter and
+// everything else (g, s, l, p, curves) is ignored.
+#include <filesystem>
+#include <map>
+#include <string_view>
+
+#include "crackkit/error.hpp"
+#include "crackkit/files.hpp"
+#include "mesh_detail.hpp"
+
+namespace fs = std::filesystem;
+
+namespace crackkit::detail {
+
+namespace {
+
+std::vector<std::string_view> split_ws(std::string_view s) {
+  std::vector<std::string_view> out;
+  size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+    size_t j = i;
+    while (j < s.size() && s[j] != ' ' && s[j] != '\t') ++j;
+    if (j > i) out.push_back(s.substr(i, j - i));
+    i = j;
+  }
+  return out;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+// Whole token as a double; from_chars does not take a leading '+'.
+bool parse_double(std::string_view t, double& v) {
+  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  return r.ec == std::errc() && r.ptr == t.data() + t.size();
+}
+
+bool parse_long(std::string_view t, long& v) {
+  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  return r.ec == std::errc() && r.ptr == t.data() + t.size();
+}
+
+// Lines with their 1-based numbers; a trailing backslash continues a line.
+template <class F>
+void for_each_line(const std::string& bytes, F&& f) {
+  size_t pos = 0;
+  int number = 0;
+  std::string joined;
+  int joined_start = 0;
+  while (pos < bytes.size()) {
+    size_t nl = bytes.find('\n', pos);
+    if (nl == std::string::npos) nl = bytes.size();
+    std::string_view line(bytes.data() + pos, nl - pos);
+    pos = nl + 1;
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (!line.empty() && line.back() == '\\') {
+      if (joined.empty()) joined_start = number;
+      joined.append(line.substr(0, line.size() - 1)).push_back(' ');
+      continue;
+    }
+    if (!joined.empty()) {
+      joined.append(line);
+      f(std::string_view(joined), joined_start);
+      joined.clear();
+      continue;
+    }
+    f(line, number);
+  }
+  if (!joined.empty()) f(std::string_view(joined), joined_start);
+}
+
+struct MtlEntry {
+  std::array<double, 4> colour{0.8, 0.8, 0.8, 1.0};
+  std::string texture;
+};
+
+// Reads the MTL materials OBJ refers to. A missing or unreadable .mtl is not
+// an error (OBJ files travel without theirs all the time): the materials then
+// keep their names and the default colour.
+void read_mtl(const std::string& path, std::map<std::string, MtlEntry>& out) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return;
+  std::string bytes;
+  try {
+    bytes = read_file(path);
+  } catch (const Error&) {
+    return;
+  }
+  MtlEntry* cur = nullptr;
+  for_each_line(bytes, [&](std::string_view line, int) {
+    line = trim(line);
+    if (line.empty() || line[0] == '#') return;
+    auto tok = split_ws(line);
+    if (tok[0] == "newmtl" && tok.size() >= 2) {
+      std::string name(trim(line.substr(6)));
+      cur = &out[name];
+    } else if (!cur) {
+      return;
+    } else if (tok[0] == "Kd" && tok.size() >= 4) {
+      double c[3];
+      bool ok = true;
+      for (int i = 0; i < 3; ++i) ok = ok && parse_double(tok[i + 1], c[i]) && std::isfinite(c[i]);
+      if (ok) cur->colour = {c[0], c[1], c[2], cur->colour[3]};
+    } else if (tok[0] == "d" && tok.size() >= 2) {
+      double d;
+      if (parse_double(tok[1], d) && std::isfinite(d)) cur->colour[3] = d;
+    } else if (tok[0] == "Tr" && tok.size() >= 2) {
+      double t;
+      if (parse_double(tok[1], t) && std::isfinite(t)) cur->colour[3] = 1.0 - t;
+    } else if (tok[0] == "map_Kd" && tok.size() >= 2) {
+      cur->texture = std::string(tok.back());  // options such as -s come first
+    }
+  });
+}
+
+struct RawFace {
+  int line;
+  int part;
+  int material;  // index into material_names
+  long np, nt, nn;  // pool sizes when the face was read (for negative indices)
+  std::vector<std::array<long, 3>> corners;  // raw OBJ indices, 0 = absent
+};
+
+}  // namespace
+
+std::vector<NamedMesh> read_obj(const std::string& file, const std::string& bytes) {
+  std::vector<Vec3> pos, nrm;
+  std::vector<Vec2> uv;
+  std::vector<RawFace> faces;
+  std::vector<std::string> part_names{""};
+  std::vector<std::string> material_names;
+  std::map<std::string, int> material_ids;
+  std::vector<std::string> mtllibs;
+  int part = 0, material = -1;
+  bool part_used = false;
+
+  auto fail_line = [&](int line, const std::string& what) {
+    fail_input(file, "line " + std::to_string(line) + ": " + what);
+  };
+  auto numbers = [&](const std::vector<std::string_view>& tok, size_t need, size_t max, int line,
+                     const char* what) {
+    std::array<double, 3> v{0, 0, 0};
+    if (tok.size() < need + 1) fail_line(line, std::string("expected ") + std::to_string(need) + " numbers after '" + what + "'");
+    for (size_t i = 0; i < std::min(max, tok.size() - 1); ++i) {
+      if (!parse_double(tok[i + 1], v[i]))
+        fail_line(line, "cannot parse '" + std::string(tok[i + 1]) + "' as a number");
+      if (!std::isfinite(v[i]))
+        fail_line(line, std::string("non-finite ") +
+                            (std::string_view(what) == "v" ? "vertex coordinate"
+                                                           : std::string_view(what) == "vt" ? "texture coordinate" : "normal"));
+    }
+    return v;
+  };
+
+  for_each_line(bytes, [&](std::string_view raw, int line) {
+    std::string_view s = trim(raw);
+    if (s.empty() || s[0] == '#') return;
+    auto tok = split_ws(s);
+    std::string_view key = tok[0];
+    if (key == "v") {
+      auto v = numbers(tok, 3, 3, line, "v");
+      pos.push_back({v[0], v[1], v[2]});
+    } else if (key == "vt") {
+      auto v = numbers(tok, 1, 2, line, "vt");
+      uv.push_back({v[0], 1.0 - v[1]});  // OBJ is v-up, Mesh is glTF's v-down
+    } else if (key == "vn") {
+      auto v = numbers(tok, 3, 3, line, "vn");
+      nrm.push_back({v[0], v[1], v[2]});
+    } else if (key == "f") {
+      if (tok.size() < 4) fail_line(line, "face with fewer than 3 vertices");
+      RawFace f{line, part, material, static_cast<long>(pos.size()), static_cast<long>(uv.size()),
+                static_cast<long>(nrm.size()), {}};
+      for (size_t i = 1; i < tok.size(); ++i) {
+        std::array<long, 3> c{0, 0, 0};
+        std::string_view t = tok[i];
+        for (int k = 0; k < 3; ++k) {
+          size_t slash = t.find('/');
+          std::string_view field = t.substr(0, slash);
+          if (!field.empty() && (!parse_long(field, c[k]) || c[k] == 0))
+            fail_line(line, "bad face vertex '" + std::string(tok[i]) + "'");
+          if (k == 0 && field.empty()) fail_line(line, "bad face vertex '" + std::string(tok[i]) + "'");
+          if (slash == std::string_view::npos) break;
+          t.remove_prefix(slash + 1);
+          if (k == 2) fail_line(line, "bad face vertex '" + std::string(tok[i]) + "'");
+        }
+        f.corners.push_back(c);
+      }
+      faces.push_back(std::move(f));
+      part_used = true;
+    } else if (key == "o") {
+      // A new object starts a part; an "o" before any face renames the
+      // current (still empty) one.
+      std::string name(trim(s.substr(1)));
+      if (part_used) {
+        part_names.push_back(name);
+        part = static_cast<int>(part_names.size()) - 1;
+      } else {
+        part_names[static_cast<size_t>(part)] = name;
+      }
+      part_used = false;
+    } else if (key == "usemtl") {
+      std::string name(trim(s.substr(6)));
+      if (name.empty()) fail_line(line, "usemtl without a name");
+      auto it = material_ids.find(name);
+      if (it == material_ids.end()) {
+        it = material_ids.emplace(name, static_cast<int>(material_names.size())).first;
+        material_names.push_back(name);
+      }
+      material = it->second;
+    } else if (key == "mtllib") {
+      for (size_t i = 1; i < tok.size(); ++i) mtllibs.emplace_back(tok[i]);
+    }
+    // g, s, l, p, vp, curves, ...: not meshes' business here.
+  });
+
+  std::map<std::string, MtlEntry> mtl;
+  fs::path dir = file == "<stdin>" ? fs::path() : fs::path(file).parent_path();
+  for (const auto& lib : mtllibs) read_mtl((dir / lib).string(), mtl);
+
+  // Resolve indices (OBJ allows positive indices to refer forward; negative
+  // ones count back from the pool size at the face).
+  auto resolve = [&](long raw, long count_then, size_t pool, int line, const char* what, const char* plural) -> long {
+    if (raw == 0) return -1;
+    long idx = raw > 0 ? raw - 1 : count_then + raw;
+    if (idx < 0 || static_cast<size_t>(idx) >= pool)
+      fail_line(line, std::string(what) + " index " + std::to_string(raw) + " out of range (file has " +
+                          std::to_string(pool) + " " + plural + ")");
+    return idx;
+  };
+
+  std::vector<CornerMesh> builders;
+  std::vector<std::vector<int>> local_mat(part_names.size());  // global material -> local
+  std::vector<std::vector<Material>> part_mats(part_names.size());
+  builders.reserve(part_names.size());
+  for (size_t i = 0; i < part_names.size(); ++i) builders.emplace_back(&pos, &uv, &nrm);
+  for (const RawFace& f : faces) {
+    std::vector<CornerMesh::Corner> cs;
+    for (const auto& c : f.corners) {
+      CornerMesh::Corner k;
+      k.p = resolve(c[0], f.np, pos.size(), f.line, "vertex", "vertices");
+      k.t = resolve(c[1], f.nt, uv.size(), f.line, "texture coordinate", "texture coordinates");
+      k.n = resolve(c[2], f.nn, nrm.size(), f.line, "normal", "normals");
+      cs.push_back(k);
+    }
+    size_t p = static_cast<size_t>(f.part);
+    auto& lm = local_mat[p];
+    int g = f.material;  // -1 = no usemtl yet -> "default"
+    size_t slot = static_cast<size_t>(g + 1);
+    if (lm.size() <= slot) lm.resize(slot + 1, -1);
+    if (lm[slot] < 0) {
+      Material m;
+      if (g >= 0) {
+        m.name = material_names[static_cast<size_t>(g)];
+        auto it = mtl.find(m.name);
+        if (it != mtl.end()) {
+          m.base_color = it->second.colour;
+          m.base_color_texture = it->second.texture;
+        }
+      }
+      lm[slot] = static_cast<int>(part_mats[p].size());
+      part_mats[p].push_back(m);
+    }
+    // Fan triangulation: OBJ polygons are meant to be convex and planar.
+    for (size_t i = 1; i + 1 < cs.size(); ++i) builders[p].add_triangle(cs[0], cs[i], cs[i + 1], lm[slot]);
+  }
+  std::vector<NamedMesh> parts;
+  for (size_t i = 0; i < part_names.size(); ++i) {
+    if (builders[i].empty()) continue;
+    NamedMesh nm;
+    nm.name = part_names[i];
+    nm.mesh = builders[i].build(part_mats[i]);
+    parts.push_back(std::move(nm));
+  }
+  return parts;
+}
+
+namespace {
+
+struct MaterialTable {
+  std::vector<Material> list;  // unique by (name, colour, texture), names made unique
+  std::map<std::tuple<std::string, std::array<double, 4>, std::string>, int> index;
+  std::map<std::string, int> name_uses;
+  int add(const Material& m) {
+    auto key = std::make_tuple(m.name, m.base_color, m.base_color_texture);
+    auto it = index.find(key);
+    if (it != index.end()) return it->second;
+    Material u = m;
+    if (u.name.empty()) u.name = "material";
+    for (char& c : u.name)
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') c = '_';
+    std::string base = u.name;
+    int& uses = name_uses[base];
+    if (uses > 0) u.name = base + "_" + std::to_string(uses + 1);
+    ++uses;
+    int id = static_cast<int>(list.size());
+    list.push_back(u);
+    index.emplace(key, id);
+    return id;
+  }
+};
+
+void header(std::string& out, const std::vector<std::string>& comments) {
+  for (const auto& c : comments) {
+    size_t start = 0;
+    for (;;) {
+      size_t nl = c.find('\n', start);
+      out += "# " + c.substr(start, nl == std::string::npos ? std::string::npos : nl - start) + "\n";
+      if (nl == std::string::npos) break;
+      start = nl + 1;
+    }
+  }
+}
+
+}  // namespace
+
+void write_obj(const std::string& path, const std::vector<NamedMesh>& parts,
+               const std::vector<std::string>& header_comments) {
+  MaterialTable table;
+  std::vector<std::vector<int>> remap(parts.size());
+  for (size_t p = 0; p < parts.size(); ++p)
+    for (const Material& m : parts[p].mesh.materials) remap[p].push_back(table.add(m));
+  bool any_material = false;
+  for (const auto& p : parts) any_material = any_material || !p.mesh.tri_material.empty();
+  const bool with_mtl = any_material && path != "-";
+  fs::path mtl_path = fs::path(path).replace_extension(".mtl");
+
+  std::string out;
+  header(out, header_comments);
+  if (with_mtl) out += "mtllib " + mtl_path.filename().string() + "\n";
+  size_t base = 1;
+  for (size_t p = 0; p < parts.size(); ++p) {
+    const NamedMesh& part = parts[p];
+    const Mesh& m = part.mesh;
+    std::string name = part.name.empty() ? "part_" + std::to_string(p) : part.name;
+    for (char& c : name)
+      if (c == '\n' || c == '\r') c = ' ';
+    out += "o " + name + "\n";
+    for (const Vec3& v : m.positions) {
+      Vec3 w = v + part.translation;
+      out += "v " + fmt_double(w.x) + " " + fmt_double(w.y) + " " + fmt_double(w.z) + "\n";
+    }
+    for (const Vec2& t : m.uvs) out += "vt " + fmt_double(t.x) + " " + fmt_double(1.0 - t.y) + "\n";
+    for (const Vec3& n : m.normals) out += "vn " + fmt_double(n.x) + " " + fmt_double(n.y) + " " + fmt_double(n.z) + "\n";
+    int current = -1;
+    for (size_t t = 0; t < m.triangles.size(); ++t) {
+      if (with_mtl && !m.tri_material.empty()) {
+        int g = remap[p][static_cast<size_t>(m.tri_material[t])];
+        if (g != current) {
+          out += "usemtl " + table.list[static_cast<size_t>(g)].name + "\n";
+          current = g;
+        }
+      }
+      out += "f";
+      for (uint32_t v : m.triangles[t]) {
+        std::string i = std::to_string(base + v);
+        out += ' ';
+        out += i;
+        if (m.has_uvs() && m.has_normals()) out += "/" + i + "/" + i;
+        else if (m.has_uvs()) out += "/" + i;
+        else if (m.has_normals()) out += "//" + i;
+      }
+      out += '\n';
+    }
+    base += m.positions.size();
+  }
+  if (with_mtl) {
+    std::string mtl;
+    header(mtl, header_comments);
+    for (const Material& m : table.list) {
+      mtl += "newmtl " + m.name + "\n";
+      mtl += "Kd " + fmt_double(m.base_color[0]) + " " + fmt_double(m.base_color[1]) + " " +
+             fmt_double(m.base_color[2]) + "\n";
+      mtl += "d " + fmt_double(m.base_color[3]) + "\n";
+      if (!m.base_color_texture.empty()) mtl += "map_Kd " + m.base_color_texture + "\n";
+    }
+    write_file_atomic(mtl_path.string(), mtl);
+  }
+  write_file_atomic(path, out);
+}
+
+}  // namespace crackkit::detail

@@ -1,0 +1,269 @@
+// OFF, PLY and STL through OpenMesh's readers.
+//
+// OpenMesh's readers feed a BaseImporter; the usual one builds a half-edge
+// mesh and drops faces that would make it non-manifold (with a message on
+// stdout). Our importer keeps the polygon soup exactly as the file has it, in
+// file order, so nothing is dropped silently and validation decides.
+#include <OpenMesh/Core/IO/MeshIO.hh>  // before any mesh header (registers the readers)
+#include <OpenMesh/Core/IO/importer/BaseImporter.hh>
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <sstream>
+
+#include "crackkit/error.hpp"
+#include "crackkit/files.hpp"
+#include "mesh_detail.hpp"
+
+namespace crackkit::detail {
+
+namespace {
+
+using OpenMesh::EdgeHandle;
+using OpenMesh::FaceHandle;
+using OpenMesh::HalfedgeHandle;
+using OpenMesh::VertexHandle;
+using OpenMesh::Vec2f;
+using OpenMesh::Vec3d;
+using OpenMesh::Vec3f;
+using OpenMesh::Vec3uc;
+using OpenMesh::Vec4f;
+using OpenMesh::Vec4uc;
+
+class SoupImporter : public OpenMesh::IO::BaseImporter {
+ public:
+  std::vector<Vec3> pos, nrm;
+  std::vector<Vec2> uv;
+  std::vector<bool> has_n, has_t;
+  std::vector<std::vector<long>> faces;
+  long bad_index = -2;  // first out-of-range index a face used (-2 = none)
+
+  VertexHandle add_vertex(const Vec3f& p) override { return add_vertex(Vec3d(p[0], p[1], p[2])); }
+  VertexHandle add_vertex(const Vec3d& p) override {
+    pos.push_back({p[0], p[1], p[2]});
+    nrm.push_back({});
+    uv.push_back({});
+    has_n.push_back(false);
+    has_t.push_back(false);
+    return VertexHandle(static_cast<int>(pos.size()) - 1);
+  }
+  VertexHandle add_vertex() override { return add_vertex(Vec3d(0, 0, 0)); }
+  HalfedgeHandle add_edge(VertexHandle, VertexHandle) override { return HalfedgeHandle(); }
+  FaceHandle add_face(const VHandles& idx) override {
+    std::vector<long> f;
+    for (const auto& vh : idx) {
+      long i = vh.idx();
+      if ((i < 0 || static_cast<size_t>(i) >= pos.size()) && bad_index == -2) bad_index = i;
+      f.push_back(i);
+    }
+    faces.push_back(std::move(f));
+    return FaceHandle(static_cast<int>(faces.size()) - 1);
+  }
+  FaceHandle add_face(HalfedgeHandle) override { return FaceHandle(); }
+  void add_face_texcoords(FaceHandle, VertexHandle, const std::vector<Vec2f>&) override {}
+  void add_face_texcoords(FaceHandle, VertexHandle, const std::vector<Vec3f>&) override {}
+  void set_face_texindex(FaceHandle, int) override {}
+  void set_point(VertexHandle vh, const Vec3f& p) override {
+    if (valid(vh)) pos[static_cast<size_t>(vh.idx())] = {p[0], p[1], p[2]};
+  }
+  void set_halfedge(VertexHandle, HalfedgeHandle) override {}
+  void set_normal(VertexHandle vh, const Vec3f& n) override { set_normal(vh, Vec3d(n[0], n[1], n[2])); }
+  void set_normal(VertexHandle vh, const Vec3d& n) override {
+    if (!valid(vh)) return;
+    nrm[static_cast<size_t>(vh.idx())] = {n[0], n[1], n[2]};
+    has_n[static_cast<size_t>(vh.idx())] = true;
+  }
+  void set_color(VertexHandle, const Vec3uc&) override {}
+  void set_color(VertexHandle, const Vec4uc&) override {}
+  void set_color(VertexHandle, const Vec3f&) override {}
+  void set_color(VertexHandle, const Vec4f&) override {}
+  void set_texcoord(VertexHandle vh, const Vec2f& t) override {
+    if (!valid(vh)) return;
+    // PLY/OFF texture coordinates are OpenGL-style (v up); Mesh is v-down.
+    uv[static_cast<size_t>(vh.idx())] = {t[0], 1.0 - t[1]};
+    has_t[static_cast<size_t>(vh.idx())] = true;
+  }
+  void set_status(VertexHandle, const OpenMesh::Attributes::StatusInfo&) override {}
+  void set_next(HalfedgeHandle, HalfedgeHandle) override {}
+  void set_face(HalfedgeHandle, FaceHandle) override {}
+  void request_face_texcoords2D() override {}
+  void set_texcoord(HalfedgeHandle, const Vec2f&) override {}
+  void set_texcoord(VertexHandle vh, const Vec3f& t) override { set_texcoord(vh, Vec2f(t[0], t[1])); }
+  void set_texcoord(HalfedgeHandle, const Vec3f&) override {}
+  void set_status(HalfedgeHandle, const OpenMesh::Attributes::StatusInfo&) override {}
+  void set_color(EdgeHandle, const Vec3uc&) override {}
+  void set_color(EdgeHandle, const Vec4uc&) override {}
+  void set_color(EdgeHandle, const Vec3f&) override {}
+  void set_color(EdgeHandle, const Vec4f&) override {}
+  void set_status(EdgeHandle, const OpenMesh::Attributes::StatusInfo&) override {}
+  void set_normal(FaceHandle, const Vec3f&) override {}
+  void set_normal(FaceHandle, const Vec3d&) override {}
+  void set_color(FaceHandle, const Vec3uc&) override {}
+  void set_color(FaceHandle, const Vec4uc&) override {}
+  void set_color(FaceHandle, const Vec3f&) override {}
+  void set_color(FaceHandle, const Vec4f&) override {}
+  void set_status(FaceHandle, const OpenMesh::Attributes::StatusInfo&) override {}
+  void add_texture_information(int, std::string) override {}
+  size_t n_vertices() const override { return pos.size(); }
+  size_t n_faces() const override { return faces.size(); }
+  size_t n_edges() const override { return 0; }
+
+ private:
+  bool valid(VertexHandle vh) const { return vh.idx() >= 0 && static_cast<size_t>(vh.idx()) < pos.size(); }
+};
+
+// OpenMesh reports through global streams; silence them once, and catch what
+// omerr says while we read so a failure can quote it.
+std::mutex& om_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+bool finite_number(std::string_view t) {
+  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  double v;
+  auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  return r.ec == std::errc() && r.ptr == t.data() + t.size() && std::isfinite(v);
+}
+
+// OpenMesh's ASCII readers ignore stream failures: a "nan" or a stray word
+// leaves the stream failed and every later value uninitialised, yet the read
+// "succeeds". So before handing an ASCII OFF/PLY/STL to OpenMesh, check that
+// every value it will parse is a finite number (a lexical check, not a parse).
+void check_ascii_numbers(const std::string& path, const std::string& ext, const std::string& bytes) {
+  enum { Off, Ply, Stl } kind = ext == "off" ? Off : ext == "ply" ? Ply : Stl;
+  if (kind == Stl && bytes.size() >= 84) {
+    uint32_t n;
+    std::memcpy(&n, bytes.data() + 80, 4);
+    if (84 + 50ull * n == bytes.size()) {
+      // Binary: OpenMesh welds corners through a map of floats, where a NaN
+      // breaks the ordering and its triangle vanishes; refuse it here.
+      for (uint32_t t = 0; t < n; ++t)
+        for (int k = 3; k < 12; ++k) {
+          float f;
+          std::memcpy(&f, bytes.data() + 84 + 50ull * t + 4 * k, 4);
+          if (!std::isfinite(f)) fail_input(path, "triangle " + std::to_string(t) + ": non-finite coordinate");
+        }
+      return;
+    }
+  }
+  if (kind == Stl && bytes.rfind("solid", 0) != 0) return;
+  bool body = kind != Ply;  // PLY: only after end_header, and only for ascii
+  bool ply_ascii = false;
+  bool first = true;
+  size_t pos = 0;
+  int line = 0;
+  while (pos < bytes.size()) {
+    size_t nl = bytes.find('\n', pos);
+    if (nl == std::string::npos) nl = bytes.size();
+    std::string_view l(bytes.data() + pos, nl - pos);
+    pos = nl + 1;
+    ++line;
+    size_t hash = l.find('#');
+    if (kind == Off && hash != std::string_view::npos) l = l.substr(0, hash);
+    std::vector<std::string_view> tok;
+    for (size_t i = 0; i < l.size();) {
+      while (i < l.size() && std::isspace(static_cast<unsigned char>(l[i]))) ++i;
+      size_t j = i;
+      while (j < l.size() && !std::isspace(static_cast<unsigned char>(l[j]))) ++j;
+      if (j > i) tok.push_back(l.substr(i, j - i));
+      i = j;
+    }
+    if (tok.empty()) continue;
+    if (kind == Ply && !body) {
+      if (tok[0] == "format") ply_ascii = tok.size() > 1 && tok[1] == "ascii";
+      if (tok[0] == "end_header") {
+        if (!ply_ascii) return;
+        body = true;
+      }
+      continue;
+    }
+    size_t from = 0;
+    if (kind == Off && first) {
+      first = false;
+      if (tok[0].find("OFF") == std::string_view::npos) return;  // not OFF: OpenMesh will say so
+      if (tok.size() > 1 && tok[1] == "BINARY") return;
+      from = 1;
+    }
+    if (kind == Stl) {
+      if (tok[0] == "vertex") from = 1;
+      else if (tok[0] == "facet" && tok.size() > 1 && tok[1] == "normal") from = 2;
+      else continue;
+    }
+    for (size_t i = from; i < tok.size(); ++i)
+      if (!finite_number(tok[i]))
+        fail_input(path, "line " + std::to_string(line) + ": '" + std::string(tok[i]) + "' is not a finite number");
+  }
+}
+
+}  // namespace
+
+std::vector<NamedMesh> read_openmesh(const std::string& path, const std::string& bytes) {
+  const std::string ext = extension_lower(path);
+  check_ascii_numbers(path, ext, bytes);
+  SoupImporter imp;
+  std::ostringstream errors;
+  bool ok;
+  {
+    std::lock_guard<std::mutex> lock(om_mutex());
+    static bool once = [] {
+      omlog().disable();
+      omout().disable();
+      return true;
+    }();
+    (void)once;
+    omerr().connect(errors);
+    OpenMesh::IO::Options opt;
+    opt += OpenMesh::IO::Options::VertexNormal;
+    opt += OpenMesh::IO::Options::VertexTexCoord;
+    try {
+      ok = OpenMesh::IO::IOManager().read(path, imp, opt);
+    } catch (const std::exception& e) {
+      errors << e.what() << "\n";
+      ok = false;
+    }
+    omerr().disconnect(errors);
+  }
+  if (!ok) {
+    std::string why = errors.str();
+    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    for (char& c : why)
+      if (c == '\n') c = ';';
+    fail_input(path, "not a readable " + ext + " file (OpenMesh: " + (why.empty() ? "parse failed" : why) + ")");
+  }
+  if (imp.bad_index != -2)
+    fail_input(path, "index " + std::to_string(imp.bad_index) + " out of range (file has " +
+                         std::to_string(imp.pos.size()) + " vertices)");
+  for (size_t i = 0; i < imp.pos.size(); ++i) {
+    const Vec3& p = imp.pos[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      fail_input(path, "vertex " + std::to_string(i) + ": non-finite coordinate");
+  }
+  bool all_n = !imp.pos.empty(), any_t = false;
+  for (size_t i = 0; i < imp.pos.size(); ++i) {
+    all_n = all_n && imp.has_n[i];
+    any_t = any_t || imp.has_t[i];
+  }
+  CornerMesh cm(&imp.pos, &imp.uv, &imp.nrm);
+  for (const auto& f : imp.faces) {
+    if (f.size() < 3) continue;
+    auto corner = [&](long i) {
+      CornerMesh::Corner c;
+      c.p = i;
+      c.t = any_t ? i : -1;
+      c.n = all_n ? i : -1;
+      return c;
+    };
+    for (size_t i = 1; i + 1 < f.size(); ++i) cm.add_triangle(corner(f[0]), corner(f[i]), corner(f[i + 1]), 0);
+  }
+  std::vector<NamedMesh> parts;
+  if (cm.empty()) return parts;
+  NamedMesh nm;
+  nm.mesh = cm.build({Material{}});
+  parts.push_back(std::move(nm));
+  return parts;
+}
+
+}  // namespace crackkit::detail
