@@ -622,8 +622,8 @@ CapMatch match_caps(const std::vector<Work>& ws) {
         Vec3 l = barycentric(cen, p, q, r);
         if (l.x < -1e-9 || l.y < -1e-9 || l.z < -1e-9) continue;
         cm.other[i][t] = j;
-        auto pr = std::minmax(static_cast<int>(i), j);
-        cm.area[{pr.first, pr.second}] += area / 2;  // each side adds half
+        int a = std::min(static_cast<int>(i), j), b = std::max(static_cast<int>(i), j);
+        cm.area[{a, b}] += area / 2;  // each side adds half
         break;
       }
     }
@@ -731,7 +731,7 @@ FractureResult assemble(const std::vector<SplitPart>& parts, const Source& src, 
           if (da[t]) cm.other[small][t] = -1;
         for (size_t t = 0; t < db.size(); ++t)
           if (db[t]) cm.other[best][t] = -1;
-        cm.area.erase(std::minmax(small, best));
+        cm.area.erase({std::min(small, best), std::max(small, best)});
         continue;
       }
       // The merged solid's interior interface is gone: those caps no longer count.

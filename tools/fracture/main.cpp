@@ -1,9 +1,65 @@
-// fracture: not built yet. Its issue brings the real stage; until then it refuses
-// to run (exit 2) instead of pretending to work.
+// fracture: breaks a mesh into sealed pieces at an impact point with a crack
+// pattern from the library (docs/fracture.md). All logic: src/fracture/.
 #include "crackkit/cli.hpp"
-#include "crackkit/error.hpp"
+#include "crackkit/fracture.hpp"
 
 int main(int argc, char** argv) {
-  crackkit::Tool tool("fracture", "fracture (stage not implemented yet: running it exits 2)");
-  return tool.run(argc, argv, [] { crackkit::fail_usage("this stage is not implemented yet"); });
+  crackkit::Tool tool("fracture",
+                      "Breaks TARGET into sealed, watertight pieces with a crack pattern placed at an impact point; "
+                      "writes the pieces (glTF/GLB/OBJ, one node per piece) and a manifest.");
+  auto& app = tool.app();
+  crackkit::FractureJob job;
+  crackkit::FractureOptions& o = job.options;
+  std::vector<std::string> impacts;
+  std::string ray, direction;
+  double spin = 0, force = 1;
+  app.add_option("TARGET", job.target, "Mesh to break: OBJ, OFF, PLY, STL, glTF or GLB")->required();
+  auto* lib = app.add_option("--library", job.library, "crackkit.library JSON: the pattern is chosen per impact");
+  auto* pat = app.add_option("--pattern", job.pattern, "crackkit.pattern JSON: use this pattern");
+  lib->excludes(pat);
+  app.add_option("--impact", impacts, "Impact X,Y,Z, snapped to the nearest surface point (repeatable: applied in turn)");
+  app.add_option("--ray", ray, "OX,OY,OZ,DX,DY,DZ: the impact is the ray's first hit (applied before the --impacts)");
+  app.add_option("--direction", direction, "DX,DY,DZ impact direction (default: the inward surface normal at the hit)");
+  auto* fo = app.add_option("--force", force,
+                            "Force relative to the target: 1 sizes the pattern to the target; width ~ sqrt(F), "
+                            "depth and piece speed ~ F")
+                 ->check(CLI::Range(1e-3, 1e3));
+  app.add_option("--texture", o.texture, "Library texture to use (default: the target material's texture, else any)");
+  app.add_option("--material", o.material, "Library material to use (default: any)");
+  auto* sp = app.add_option("--spin", spin, "Pattern spin about the direction, degrees (default: drawn from --seed)")
+                 ->check(CLI::Range(-360.0, 360.0));
+  app.add_option("--seed", o.seed, "Seed of the spin (and nothing else)")->capture_default_str();
+  app.add_option("--density", o.density, "Mass per unit volume (mass = density x volume)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--interior-material", o.interior_material, "Material name of the cap (interior) faces")
+      ->capture_default_str();
+  app.add_option("--min-piece-volume", o.min_piece_volume,
+                 "Pieces smaller than this merge into the neighbour they share the most interface with")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("-o,--output", job.output, "Pieces file: .glb, .gltf or .obj (+ .mtl)")->required();
+  app.add_option("--manifest", job.manifest, "Also write the crackkit.pieces JSON manifest here");
+  app.add_option("--debug-png", job.debug_png, "Also draw the pieces (exploded view) into this PNG");
+  app.add_flag("--overwrite", job.overwrite, "Allow the output to replace the input file");
+  (void)fo;
+  return tool.run(argc, argv, [&] {
+    if (!app.count("--force")) force = 1;
+    o.force = force;
+    if (sp->count()) o.spin_deg = spin;
+    for (const std::string& s : impacts) {
+      auto v = crackkit::parse_number_list(s, 3, "--impact");
+      job.impacts.push_back({v[0], v[1], v[2]});
+    }
+    if (!ray.empty()) {
+      auto v = crackkit::parse_number_list(ray, 6, "--ray");
+      job.ray = std::array<double, 6>{v[0], v[1], v[2], v[3], v[4], v[5]};
+    }
+    if (!direction.empty()) {
+      auto v = crackkit::parse_number_list(direction, 3, "--direction");
+      job.direction = crackkit::Vec3{v[0], v[1], v[2]};
+    }
+    job.command_line = tool.command_line();
+    crackkit::run_fracture(job, [&](const std::string& w) { tool.warn(w); });
+  });
 }

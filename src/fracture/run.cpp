@@ -1,0 +1,337 @@
+// The `fracture` tool as one library call: read the target and the library or
+// pattern, place every impact, fracture, write pieces + manifest + picture.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "crackkit/error.hpp"
+#include "crackkit/files.hpp"
+#include "crackkit/fracture.hpp"
+#include "crackkit/image.hpp"
+#include "crackkit/version.hpp"
+
+namespace fs = std::filesystem;
+
+namespace crackkit {
+namespace {
+
+Json vec(Vec3 v) { return Json::array({v.x + 0.0, v.y + 0.0, v.z + 0.0}); }  // + 0.0: no -0 in files
+
+// A file reference as the manifest stores it: relative to the manifest's folder.
+std::string relative_to(const std::string& file, const std::string& holder) {
+  if (file == "-") return "<stdin>";
+  std::error_code ec;
+  fs::path base = fs::absolute(fs::path(holder).parent_path(), ec);
+  fs::path rel = fs::proximate(fs::absolute(file, ec), base, ec);
+  if (ec || rel.is_absolute()) return fs::path(file).filename().string();
+  return rel.generic_string();
+}
+
+std::string stem_of(const std::string& path) { return fs::path(path).stem().string(); }
+
+Mesh combine(const std::vector<Piece>& pieces) {
+  Mesh m;
+  for (const Piece& p : pieces) {
+    auto off = static_cast<uint32_t>(m.positions.size());
+    m.positions.insert(m.positions.end(), p.mesh.positions.begin(), p.mesh.positions.end());
+    m.normals.insert(m.normals.end(), p.mesh.normals.begin(), p.mesh.normals.end());
+    m.uvs.insert(m.uvs.end(), p.mesh.uvs.begin(), p.mesh.uvs.end());
+    for (auto t : p.mesh.triangles) m.triangles.push_back({t[0] + off, t[1] + off, t[2] + off});
+  }
+  if (m.normals.size() != m.positions.size()) m.normals.clear();
+  if (m.uvs.size() != m.positions.size()) m.uvs.clear();
+  m.tri_material.assign(m.triangles.size(), 0);
+  m.materials.push_back({});
+  return m;
+}
+
+// Orthographic, exploded view of the pieces from outside the first impact,
+// painter-sorted, Lambert shaded; surface in the piece's palette colour, caps
+// in a lighter tint of it.
+void draw_pieces(const FractureResult& r, const Placement& pl, const std::string& interior, const std::string& path) {
+  const int W = 900, H = 900;
+  Canvas cv(W, H, {0.12f, 0.12f, 0.14f});
+  Vec3 c0{};
+  double total = 0;
+  Bounds b;
+  for (const Piece& p : r.pieces) {
+    double w = std::max(std::abs(p.volume), p.area);
+    c0 += p.centroid * w;
+    total += w;
+    for (Vec3 q : p.mesh.positions)
+      for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], q[k]), b.hi[k] = std::max(b.hi[k], q[k]);
+  }
+  if (total > 0) c0 = c0 / total;
+  Vec3 eye = normalized(-pl.direction + pl.axis_x * 0.45 + pl.axis_y * 0.55);  // towards the viewer
+  Vec3 right = normalized(cross(pl.axis_y, eye));
+  if (!(length(right) > 0)) right = pl.axis_x;
+  Vec3 up = cross(eye, right);
+  Vec3 light = normalized(eye + up * 0.6 + right * 0.3);
+  double D = length(b.hi - b.lo);
+  double scale = 0.8 * W / std::max(D * 1.4, 1e-12);
+  // A small z-buffered rasterizer (painter's order fails on large rest triangles).
+  std::vector<float> zbuf(static_cast<size_t>(W) * H, -1e30f);
+  std::vector<std::array<float, 3>> img(static_cast<size_t>(W) * H, {0.12f, 0.12f, 0.14f});
+  for (const Piece& p : r.pieces) {
+    // Exploded: cracked pieces spread sideways from the impact and pop out towards the viewer.
+    Vec3 rel = p.centroid - pl.origin;
+    Vec3 lateral = rel - pl.direction * dot(rel, pl.direction);
+    Vec3 off = p.source_volume < 0 ? Vec3{} : lateral * 0.6 - pl.direction * (0.25 * pl.scale_xy);
+    auto base = palette(p.id);
+    for (size_t i = 0; i < p.mesh.triangles.size(); ++i) {
+      const auto& t = p.mesh.triangles[i];
+      Vec3 q3[3];
+      for (int k = 0; k < 3; ++k) q3[k] = p.mesh.positions[t[k]] + off;
+      Vec3 n = normalized(cross(q3[1] - q3[0], q3[2] - q3[0]));
+      if (r.closed_target && dot(n, eye) <= 0) continue;  // back faces of closed pieces
+      double lum = 0.3 + 0.7 * std::abs(dot(n, light));
+      bool cap = p.mesh.materials[p.mesh.tri_material[i]].name == interior;
+      std::array<float, 3> col = base;
+      if (cap)
+        for (auto& ch : col) ch = 0.5f * ch + 0.5f;
+      for (auto& ch : col) ch = static_cast<float>(std::min(1.0, ch * lum));
+      double sx[3], sy[3], sz[3];
+      for (int k = 0; k < 3; ++k) {
+        Vec3 d = q3[k] - c0;
+        sx[k] = W / 2 + dot(d, right) * scale;
+        sy[k] = H / 2 - dot(d, up) * scale;
+        sz[k] = dot(d, eye);
+      }
+      int x0 = std::max(0, static_cast<int>(std::floor(std::min({sx[0], sx[1], sx[2]}))));
+      int x1 = std::min(W - 1, static_cast<int>(std::ceil(std::max({sx[0], sx[1], sx[2]}))));
+      int y0 = std::max(0, static_cast<int>(std::floor(std::min({sy[0], sy[1], sy[2]}))));
+      int y1 = std::min(H - 1, static_cast<int>(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
+      double area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
+      if (std::abs(area) < 1e-12) continue;
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+          double px = x + 0.5, py = y + 0.5;
+          double w0 = ((sx[1] - px) * (sy[2] - py) - (sx[2] - px) * (sy[1] - py)) / area;
+          double w1 = ((sx[2] - px) * (sy[0] - py) - (sx[0] - px) * (sy[2] - py)) / area;
+          double w2 = 1 - w0 - w1;
+          if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+          float z = static_cast<float>(w0 * sz[0] + w1 * sz[1] + w2 * sz[2]);
+          size_t at = static_cast<size_t>(y) * W + x;
+          if (z > zbuf[at]) zbuf[at] = z, img[at] = col;
+        }
+    }
+  }
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) cv.pixel(x, y, img[static_cast<size_t>(y) * W + x]);
+  // The impact point.
+  Vec3 d = pl.origin - c0;
+  cv.circle(W / 2 + dot(d, right) * scale, H / 2 - dot(d, up) * scale, 6, {1, 1, 0.2f});
+  cv.save_png(path);
+}
+
+}  // namespace
+
+std::vector<NamedMesh> pieces_to_named_meshes(const FractureResult& r) {
+  std::vector<NamedMesh> out;
+  for (const Piece& p : r.pieces) {
+    NamedMesh nm;
+    nm.name = "piece_" + std::to_string(p.id);
+    nm.mesh = p.mesh;
+    for (Vec3& q : nm.mesh.positions) q = q - p.centroid;
+    nm.translation = p.centroid;
+    nm.extras = Json{{"id", p.id},         {"source_volume", p.source_volume}, {"impact", p.impact},
+                     {"volume", p.volume}, {"mass", p.mass},                   {"velocity", vec(p.velocity)},
+                     {"interior_area", p.interior_area}};
+    out.push_back(std::move(nm));
+  }
+  return out;
+}
+
+Json pieces_manifest(const FractureResult& r, const Json& parameters) {
+  Json j = make_header("crackkit.pieces", 1, "fracture");
+  j["parameters"] = parameters;
+  Json pieces = Json::array();
+  double vsum = 0, asum = 0;
+  for (const Piece& p : r.pieces) {
+    pieces.push_back(Json{{"id", p.id},
+                          {"name", "piece_" + std::to_string(p.id)},
+                          {"source_volume", p.source_volume},
+                          {"impact", p.impact},
+                          {"centroid", vec(p.centroid)},
+                          {"volume", p.volume},
+                          {"mass", p.mass},
+                          {"area", p.area},
+                          {"interior_area", p.interior_area},
+                          {"velocity", vec(p.velocity)},
+                          {"triangles", p.mesh.triangles.size()},
+                          {"closed", p.closed}});
+    vsum += p.volume;
+    asum += p.area;
+  }
+  j["pieces"] = pieces;
+  Json adj = Json::array();
+  for (const Adjacency& a : r.adjacency) adj.push_back(Json{{"a", a.a}, {"b", a.b}, {"area", a.area}});
+  j["adjacency"] = adj;
+  j["totals"] = Json{{"pieces", r.pieces.size()}, {"volume", vsum}, {"area", asum}, {"closed_target", r.closed_target}};
+  return j;
+}
+
+void run_fracture(const FractureJob& job, const std::function<void(const std::string&)>& warn) {
+  // Usage checks first: nothing is read or written before the command line is sound.
+  if (job.library.empty() == job.pattern.empty()) fail_usage("give exactly one of --library and --pattern");
+  if (job.impacts.empty() && !job.ray) fail_usage("give at least one --impact X,Y,Z or a --ray");
+  std::string ext = extension_lower(job.output);
+  if (ext != "glb" && ext != "gltf" && ext != "obj")
+    fail_usage("-o " + job.output + ": the pieces file must end in .glb, .gltf or .obj");
+  if (!job.manifest.empty() && extension_lower(job.manifest) != "json")
+    fail_usage("--manifest " + job.manifest + ": must end in .json");
+  if (!job.debug_png.empty() && extension_lower(job.debug_png) != "png")
+    fail_usage("--debug-png " + job.debug_png + ": must end in .png");
+  if (job.direction && !(length(*job.direction) > 0)) fail_usage("--direction: the impact direction is a zero vector");
+  if (job.ray && !(length(Vec3{(*job.ray)[3], (*job.ray)[4], (*job.ray)[5]}) > 0))
+    fail_usage("--ray: the ray direction is a zero vector");
+  if (!job.overwrite) {
+    check_not_same_file(job.target, job.output);
+    if (!job.manifest.empty()) check_not_same_file(job.target, job.manifest);
+  }
+  if (!job.manifest.empty()) check_not_same_file(job.output, job.manifest);
+
+  std::string target_bytes = read_file(job.target);
+  Mesh target = read_mesh(job.target);
+  Library lib;
+  std::string lib_file = job.library.empty() ? job.pattern : job.library;
+  std::string lib_bytes = read_file(lib_file);
+  if (!job.library.empty()) lib = read_library(job.library);
+  Bounds ref = bounds(target);
+  double diag = length(ref.hi - ref.lo);
+
+  std::string tex = job.options.texture;
+  if (tex.empty() && !job.library.empty()) {
+    // The target's own texture, when the library knows it.
+    for (const Material& m : target.materials)
+      if (!m.base_color_texture.empty())
+        for (const LibraryEntry& e : lib.entries)
+          if (e.texture == stem_of(m.base_color_texture)) {
+            tex = e.texture;
+            break;
+          }
+  }
+
+  FractureResult result;
+  Json impacts = Json::array();
+  Placement first_pl;
+  std::map<std::string, Pattern> cache;
+  std::vector<std::pair<bool, Vec3>> asked;  // (is ray, point)
+  if (job.ray) asked.push_back({true, {}});
+  for (Vec3 p : job.impacts) asked.push_back({false, p});
+  for (size_t i = 0; i < asked.size(); ++i) {
+    // Later impacts hit the pieces as they lie (the report's multiple impacts).
+    Mesh surface = i == 0 ? target : combine(result.pieces);
+    SurfaceHit hit;
+    Json req;
+    if (asked[i].first) {
+      const auto& ry = *job.ray;
+      Vec3 o{ry[0], ry[1], ry[2]}, d{ry[3], ry[4], ry[5]};
+      auto h = ray_hit(surface, o, d);
+      if (!h) fail_input(job.target, "the --ray misses the target");
+      hit = *h;
+      req = Json{{"ray", Json::array({ry[0], ry[1], ry[2], ry[3], ry[4], ry[5]})}};
+    } else {
+      try {
+        hit = snap_to_surface(surface, asked[i].second, 0.1 * diag);
+      } catch (const Error& e) {
+        fail_input(job.target, e.what());
+      }
+      req = Json{{"point", vec(asked[i].second)}};
+    }
+    Vec2 uv = surface_uv(surface, hit);
+    std::string pattern_path = job.pattern;
+    Json entry = nullptr;
+    if (!job.library.empty()) {
+      size_t e = choose_library_entry(lib, tex, job.options.material, uv);
+      pattern_path = lib.entries[e].pattern;
+      entry = Json{{"index", e},
+                   {"texture", lib.entries[e].texture},
+                   {"material", lib.entries[e].material},
+                   {"impact_uv", Json::array({lib.entries[e].impact.x, lib.entries[e].impact.y})}};
+    }
+    auto it = cache.find(pattern_path);
+    if (it == cache.end()) it = cache.emplace(pattern_path, read_pattern(pattern_path)).first;
+    const Pattern& pat = it->second;
+    FractureOptions opt = job.options;
+    if (!opt.spin_deg) opt.seed = job.options.seed + i;  // each impact its own spin, still seeded
+    Placement pl = place_pattern(surface, pat, hit, job.direction, opt, &ref);
+    if (i == 0) {
+      first_pl = pl;
+      try {
+        result = fracture(target, pat, pl, opt);
+      } catch (const Error& e) {
+        if (e.code() == Exit::BadInput && e.file().empty()) fail_input(job.target, e.what());
+        throw;
+      }
+    } else {
+      try {
+        result = fracture_again(result, pat, pl, opt, static_cast<int>(i));
+      } catch (const Error& e) {
+        if (e.code() == Exit::BadInput && e.file().empty()) fail_input(job.target, e.what());
+        throw;
+      }
+    }
+    for (const std::string& w : result.warnings) warn(w);
+    result.warnings.clear();
+    Json imp{{"index", i},
+             {"requested", req},
+             {"point", vec(hit.point)},
+             {"normal", vec(hit.normal)},
+             {"direction", vec(pl.direction)},
+             {"uv", Json::array({uv.x, uv.y})},
+             {"entry", entry},
+             {"pattern", relative_to(pattern_path, job.manifest.empty() ? job.output : job.manifest)},
+             {"pattern_sha256", sha256_hex(read_file(pattern_path))},
+             {"spin_deg", pl.spin_deg},
+             {"scale_xy", pl.scale_xy},
+             {"scale_z", pl.scale_z},
+             {"axis_x", vec(pl.axis_x)},
+             {"axis_y", vec(pl.axis_y)},
+             {"pieces_after", result.pieces.size()}};
+    impacts.push_back(imp);
+  }
+
+  const std::string holder = job.manifest.empty() ? job.output : job.manifest;
+  Json params{{"force", job.options.force},
+              {"seed", job.options.seed},
+              {"spin_deg", job.options.spin_deg ? Json(*job.options.spin_deg) : Json(nullptr)},
+              {"density", job.options.density},
+              {"interior_material", job.options.interior_material},
+              {"min_piece_volume", job.options.min_piece_volume},
+              {"texture", tex},
+              {"material", job.options.material},
+              {"direction", job.direction ? vec(*job.direction) : Json(nullptr)}};
+  Json manifest = pieces_manifest(result, params);
+  manifest["inputs"] = Json{{"target", Json{{"file", relative_to(job.target, holder)}, {"sha256", sha256_hex(target_bytes)}}},
+                            {job.library.empty() ? "pattern" : "library",
+                             Json{{"file", relative_to(lib_file, holder)}, {"sha256", sha256_hex(lib_bytes)}}}};
+  manifest["impacts"] = impacts;
+  manifest["output"] = relative_to(job.output, holder);
+  manifest["target"] = Json{{"triangles", target.triangles.size()},
+                            {"volume", result.closed_target ? signed_volume(target) : 0.0},
+                            {"area", surface_area(target)},
+                            {"closed", result.closed_target}};
+
+  std::vector<std::string> header{"crackkit.pieces: " + std::to_string(result.pieces.size()) + " pieces of " +
+                                      fs::path(job.target).filename().string(),
+                                  std::string("generator: fracture ") + kVersion};
+  if (!job.manifest.empty()) header.push_back("manifest: " + relative_to(job.manifest, job.output));
+  std::string manifest_text = dump_canonical(manifest);
+  // Outputs: pieces, then manifest, then picture; a later failure removes the earlier ones.
+  write_meshes(job.output, pieces_to_named_meshes(result), header);
+  try {
+    if (!job.manifest.empty()) write_file_atomic(job.manifest, manifest_text);
+    if (!job.debug_png.empty()) draw_pieces(result, first_pl, job.options.interior_material, job.debug_png);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(job.output, ec);
+    if (ext == "obj") fs::remove(fs::path(job.output).replace_extension(".mtl"), ec);
+    if (!job.manifest.empty()) fs::remove(job.manifest, ec);
+    throw;
+  }
+}
+
+}  // namespace crackkit
