@@ -9,12 +9,27 @@ pkgs=(cmake ninja-build g++ pkg-config
   libglfw3-dev libgl-dev libglew-dev xvfb xauth mesa-utils libosmesa6-dev
   libcli11-dev libgtest-dev libbenchmark-dev
   libimgui-dev)
+# The Khronos glTF Validator (npm "gltf-validator", a library) for the glTF
+# checks in make test (tests/gltf/validate.js), into ./node_modules (git-ignored).
+gltf_validator() {
+  local root
+  root=$(cd "$(dirname "$0")/.." && pwd)
+  [ -f "$root/node_modules/gltf-validator/package.json" ] && return 0
+  if ! command -v npm >/dev/null 2>&1; then
+    echo "deps: warning: npm not found: the glTF validator test (tests/gltf) will fail until gltf-validator is installed" >&2
+    return 0
+  fi
+  echo "deps: installing gltf-validator (npm) into $root/node_modules" >&2
+  (cd "$root" && npm install --no-save --no-audit --no-fund --loglevel=error gltf-validator >/dev/null) ||
+    echo "deps: warning: npm install gltf-validator failed" >&2
+}
 missing=()
 for p in "${pkgs[@]}"; do
   st=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
   [ "$st" = installed ] || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
+  gltf_validator
   exit 0
 fi
 echo "deps: installing ${#missing[@]} missing package(s): ${missing[*]}" >&2
@@ -28,3 +43,4 @@ else SUDO=; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+gltf_validator
