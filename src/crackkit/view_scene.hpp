@@ -1,0 +1,105 @@
+// What crackview shows, loaded by file kind, with no window involved (so tests
+// can load every kind): a target mesh, a crack pattern (volumes drawn in
+// distinct colours), fractured pieces (animated), or the flat stage files
+// (grow/layers/PSLG/cells: their lines drawn in the plane z = 0, layers
+// stepped back in depth). Also the live Crack: pick, pattern preview, fracture
+// in-process, pieces into the simulation.
+#pragma once
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "crackkit/fracture.hpp"
+#include "crackkit/mesh.hpp"
+#include "crackkit/pattern.hpp"
+#include "crackkit/view_bvh.hpp"
+#include "crackkit/view_sim.hpp"
+
+namespace crackkit::view {
+
+enum class SceneKind { Target, Pattern, Pieces, Flat };
+const char* kind_name(SceneKind k);
+
+struct ScenePart {
+  std::string name;
+  Mesh mesh;                   // world coordinates
+  Vec3 velocity, angular_velocity;
+  int colour_index = -1;       // >= 0: drawn in palette(colour_index), else by material
+  bool dynamic = false;        // moves in the simulation
+};
+
+struct SceneLine {
+  Vec3 a, b;
+  std::array<float, 3> colour;
+};
+
+struct SceneObject {
+  std::string path, name;
+  SceneKind kind = SceneKind::Target;
+  std::vector<ScenePart> parts;
+  std::vector<SceneLine> lines;
+  std::string summary;  // one line for the panel and --verbose
+  Bounds bounds() const;
+  size_t triangle_count() const;
+};
+
+// Loads by extension and, for .json, by its "format" field:
+//   .obj .off .ply .stl .gltf .glb   a target, one part; a file of several
+//                                    parts whose glTF extras carry a velocity
+//                                    (fracture's output) is pieces instead
+//   crackkit.pattern                 pattern volumes, one colour each
+//   crackkit.pieces                  the manifest: the pieces file beside it
+//                                    (its "output" field, else same stem .glb/.gltf/.obj)
+//   crackkit.grow / .layers / .pslg / .cells   flat lines
+// Throws Error(BadInput, path, what) for anything it cannot read.
+SceneObject load_scene_object(const std::string& path);
+
+// A generated test slab (a flat box subdivided n x n on top), for running
+// with no file and for tests that must not depend on bundled data.
+SceneObject demo_slab(int n = 16);
+
+// Spin given to a flying piece: a seeded random axis (Pcg32(seed, id)), rate
+// |v| / radius / 2, so faster and smaller pieces tumble more.
+Vec3 piece_spin(Vec3 velocity, double radius, uint64_t seed, int id);
+
+// Pieces of a fracture as a scene object (the pieces' meshes and velocities).
+SceneObject pieces_object(const FractureResult& r, const std::string& name, uint64_t seed);
+
+// Fills a simulation with the dynamic parts (static parts become fixed
+// bodies), the ground at the object's lowest point. Returns body per part.
+std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, uint64_t seed);
+
+// The live Crack on a target object: impact picking, the pattern the
+// fracture would choose there (placed, for the preview), and the fracture.
+class CrackSession {
+ public:
+  // `target` must be a Target object (its parts merged into one mesh).
+  explicit CrackSession(const SceneObject& target);
+  const Mesh& mesh() const { return mesh_; }
+  const TriangleBvh& bvh() const { return bvh_; }
+  // The nearest surface hit of a ray, as the fracture library wants it.
+  std::optional<SurfaceHit> pick(const Ray& ray) const;
+  // Snaps a point (--impact X,Y,Z) to the surface; throws like snap_to_surface.
+  SurfaceHit snap(Vec3 p) const;
+  // Chooses the library entry at the hit and places its pattern (patterns
+  // are read once and cached). Throws Error for library problems.
+  struct Preview {
+    SurfaceHit hit;
+    size_t entry = 0;
+    const Pattern* pattern = nullptr;
+    Placement placement;
+    Mesh volumes;                 // every volume placed in world space
+    std::vector<int> volume_of;   // per triangle of `volumes`, its volume id
+  };
+  Preview preview(const Library& lib, const SurfaceHit& hit, const FractureOptions& opt);
+  FractureResult crack(const Preview& p, const FractureOptions& opt) const;
+
+ private:
+  Mesh mesh_;
+  TriangleBvh bvh_;
+  std::vector<std::pair<std::string, std::unique_ptr<Pattern>>> patterns_;
+};
+
+}  // namespace crackkit::view

@@ -1,0 +1,365 @@
+// Scene loading by file kind and the live Crack (view_scene.hpp).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "crackkit/error.hpp"
+#include "crackkit/files.hpp"
+#include "crackkit/image.hpp"
+#include "crackkit/json.hpp"
+#include "crackkit/rng.hpp"
+#include "crackkit/view_scene.hpp"
+
+namespace fs = std::filesystem;
+
+namespace crackkit::view {
+
+const char* kind_name(SceneKind k) {
+  switch (k) {
+    case SceneKind::Target: return "target";
+    case SceneKind::Pattern: return "pattern";
+    case SceneKind::Pieces: return "pieces";
+    case SceneKind::Flat: return "flat";
+  }
+  return "?";
+}
+
+Bounds SceneObject::bounds() const {
+  Bounds b;
+  auto add = [&](Vec3 p) {
+    for (int k = 0; k < 3; ++k) {
+      b.lo[k] = std::min(b.lo[k], p[k]);
+      b.hi[k] = std::max(b.hi[k], p[k]);
+    }
+  };
+  for (const auto& part : parts)
+    for (const Vec3& p : part.mesh.positions) add(p);
+  for (const auto& l : lines) add(l.a), add(l.b);
+  return b;
+}
+
+size_t SceneObject::triangle_count() const {
+  size_t n = 0;
+  for (const auto& p : parts) n += p.mesh.triangles.size();
+  return n;
+}
+
+namespace {
+
+std::string stem(const std::string& path) { return fs::path(path).filename().string(); }
+
+bool is_mesh_extension(const std::string& ext) {
+  for (const char* e : {"obj", "off", "ply", "stl", "gltf", "glb"})
+    if (ext == e) return true;
+  return false;
+}
+
+std::optional<Vec3> vec3_of(const Json& j) {
+  if (!j.is_array() || j.size() != 3) return std::nullopt;
+  for (const auto& x : j)
+    if (!x.is_number()) return std::nullopt;
+  return Vec3{j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
+
+SceneObject load_mesh_file(const std::string& path) {
+  std::vector<NamedMesh> parts = read_mesh_parts(path);
+  SceneObject o;
+  o.path = path;
+  o.name = stem(path);
+  // fracture's output: several parts whose extras carry an initial velocity.
+  size_t with_velocity = 0;
+  for (const auto& p : parts)
+    if (p.extras.is_object() && p.extras.contains("velocity") && vec3_of(p.extras["velocity"])) ++with_velocity;
+  if (parts.size() > 1 && with_velocity == parts.size()) {
+    o.kind = SceneKind::Pieces;
+    for (auto& p : parts) {
+      ScenePart sp;
+      sp.name = p.name;
+      sp.mesh = std::move(p.mesh);
+      if (!(p.translation == Vec3{}))
+        for (Vec3& v : sp.mesh.positions) v += p.translation;
+      sp.velocity = *vec3_of(p.extras["velocity"]);
+      sp.dynamic = true;
+      o.parts.push_back(std::move(sp));
+    }
+    o.summary = o.name + ": " + std::to_string(o.parts.size()) + " pieces, " + std::to_string(o.triangle_count()) +
+                " triangles";
+    return o;
+  }
+  o.kind = SceneKind::Target;
+  ScenePart sp;
+  sp.name = o.name;
+  sp.mesh = merge_parts(parts);
+  o.parts.push_back(std::move(sp));
+  o.summary = o.name + ": " + std::to_string(o.triangle_count()) + " triangles";
+  return o;
+}
+
+SceneObject load_pattern_file(const std::string& path) {
+  Pattern pat = read_pattern(path);
+  SceneObject o;
+  o.path = path;
+  o.name = stem(path);
+  o.kind = SceneKind::Pattern;
+  for (auto& v : pat.volumes) {
+    ScenePart sp;
+    sp.name = "volume_" + std::to_string(v.id);
+    sp.mesh = std::move(v.mesh);
+    sp.colour_index = v.id;
+    o.parts.push_back(std::move(sp));
+  }
+  o.summary = o.name + ": pattern " + pat.texture + "/" + pat.material + ", " + std::to_string(o.parts.size()) +
+              " volumes";
+  return o;
+}
+
+// Grid space (x = column, y = row down) to the drawing plane (y up).
+Vec3 flat_point(const Json& p, double z) {
+  return {p[0].get<double>(), -p[1].get<double>(), z};
+}
+
+bool is_point2(const Json& p) { return p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number(); }
+
+// Every array of 2D points anywhere in the document is a polyline (crack
+// paths, cell outlines); "edges" index pairs into a sibling "vertices" list
+// (the PSLG). Layers (an array of objects with "cracks") step back in depth.
+void collect_lines(const Json& j, double z, int colour, std::vector<SceneLine>& out, int depth = 0) {
+  if (depth > 12) return;
+  if (j.is_object()) {
+    if (j.contains("vertices") && j.contains("edges") && j["vertices"].is_array() && j["edges"].is_array()) {
+      const Json& vs = j["vertices"];
+      for (const Json& e : j["edges"]) {
+        if (!e.is_array() || e.size() < 2 || !e[0].is_number_integer() || !e[1].is_number_integer()) continue;
+        size_t a = e[0].get<size_t>(), b = e[1].get<size_t>();
+        if (a < vs.size() && b < vs.size() && is_point2(vs[a]) && is_point2(vs[b]))
+          out.push_back({flat_point(vs[a], z), flat_point(vs[b], z), palette(colour)});
+      }
+    }
+    int k = 0;
+    for (auto it = j.begin(); it != j.end(); ++it, ++k) {
+      if (it.key() == "vertices" || it.key() == "edges") continue;
+      if (it.key() == "layers" && it->is_array()) {
+        int layer = 0;
+        for (const Json& l : *it) collect_lines(l, z - 8.0 * layer++, colour, out, depth + 1);
+        continue;
+      }
+      collect_lines(*it, z, colour + k, out, depth + 1);
+    }
+    return;
+  }
+  if (!j.is_array()) return;
+  bool polyline = j.size() >= 2;
+  for (const Json& p : j)
+    if (!is_point2(p)) {
+      polyline = false;
+      break;
+    }
+  if (polyline) {
+    for (size_t i = 0; i + 1 < j.size(); ++i) out.push_back({flat_point(j[i], z), flat_point(j[i + 1], z), palette(colour)});
+    return;
+  }
+  int k = 0;
+  for (const Json& x : j) collect_lines(x, z, colour + k++, out, depth + 1);
+}
+
+}  // namespace
+
+SceneObject load_scene_object(const std::string& path) {
+  std::string ext = extension_lower(path);
+  if (is_mesh_extension(ext)) return load_mesh_file(path);
+  if (ext != "json") fail_input(path, "not a file crackview can show (mesh .obj/.off/.ply/.stl/.gltf/.glb or a crackkit .json)");
+  Json doc = parse_json(read_file(path), path);
+  if (!doc.is_object() || !doc.contains("format") || !doc["format"].is_string())
+    fail_input(path, "JSON without a \"format\" field: not a crackkit file");
+  std::string format = doc["format"].get<std::string>();
+  if (format == "crackkit.pattern") return load_pattern_file(path);
+  if (format == "crackkit.pieces") {
+    fs::path dir = fs::path(path).parent_path();
+    std::vector<std::string> candidates;
+    for (const char* key : {"output", "pieces_file", "mesh"})
+      if (doc.contains(key) && doc[key].is_string()) candidates.push_back((dir / doc[key].get<std::string>()).string());
+    fs::path s = fs::path(path);
+    for (const char* e : {".glb", ".gltf", ".obj"}) candidates.push_back((s.parent_path() / (s.stem().string() + e)).string());
+    for (const auto& c : candidates)
+      if (fs::exists(c)) {
+        SceneObject o = load_mesh_file(c);
+        o.path = path;
+        o.name = stem(path);
+        return o;
+      }
+    fail_input(path, "the pieces file this manifest describes was not found (tried " + candidates.front() + ")");
+  }
+  if (format == "crackkit.grow" || format == "crackkit.layers" || format == "crackkit.pslg" ||
+      format == "crackkit.cells") {
+    SceneObject o;
+    o.path = path;
+    o.name = stem(path);
+    o.kind = SceneKind::Flat;
+    collect_lines(doc, 0.0, 0, o.lines);
+    if (o.lines.empty()) fail_input(path, format + " file with nothing to draw");
+    o.summary = o.name + ": " + format + ", " + std::to_string(o.lines.size()) + " segments";
+    return o;
+  }
+  fail_input(path, "format \"" + format + "\" is not one crackview can show");
+}
+
+SceneObject demo_slab(int n) {
+  // A 1 x 0.05 x 0.7 slab resting on y = 0: n x n quads on top and bottom,
+  // single quads on the sides (a closed, consistently oriented box).
+  Mesh m;
+  const double sx = 1.0, sy = 0.05, sz = 0.7;
+  auto top_or_bottom = [&](double y, bool up) {
+    uint32_t base = static_cast<uint32_t>(m.positions.size());
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) m.positions.push_back({sx * (double(i) / n - 0.5), y, sz * (double(j) / n - 0.5)});
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        uint32_t a = base + j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+        if (up) {
+          m.triangles.push_back({a, c, b});
+          m.triangles.push_back({b, c, d});
+        } else {
+          m.triangles.push_back({a, b, c});
+          m.triangles.push_back({b, d, c});
+        }
+      }
+  };
+  top_or_bottom(sy, true);
+  top_or_bottom(0, false);
+  // Sides join the border rings of the two grids.
+  auto idx = [&](bool top, int i, int j) { return static_cast<uint32_t>((top ? 0 : (n + 1) * (n + 1)) + j * (n + 1) + i); };
+  for (int k = 0; k < n; ++k) {
+    auto quad = [&](uint32_t t0, uint32_t t1, uint32_t b0, uint32_t b1) {
+      m.triangles.push_back({t0, b0, t1});
+      m.triangles.push_back({t1, b0, b1});
+    };
+    quad(idx(true, k + 1, 0), idx(true, k, 0), idx(false, k + 1, 0), idx(false, k, 0));    // z = -sz/2
+    quad(idx(true, k, n), idx(true, k + 1, n), idx(false, k, n), idx(false, k + 1, n));    // z = +sz/2
+    quad(idx(true, 0, k), idx(true, 0, k + 1), idx(false, 0, k), idx(false, 0, k + 1));    // x = -sx/2
+    quad(idx(true, n, k + 1), idx(true, n, k), idx(false, n, k + 1), idx(false, n, k));    // x = +sx/2
+  }
+  m.tri_material.assign(m.triangles.size(), 0);
+  m.materials.push_back({"slab", {0.75, 0.78, 0.82, 1.0}, ""});
+  SceneObject o;
+  o.name = "generated slab";
+  o.kind = SceneKind::Target;
+  ScenePart sp;
+  sp.name = "slab";
+  sp.mesh = std::move(m);
+  o.parts.push_back(std::move(sp));
+  o.summary = o.name + ": " + std::to_string(o.triangle_count()) + " triangles";
+  return o;
+}
+
+Vec3 piece_spin(Vec3 velocity, double radius, uint64_t seed, int id) {
+  Pcg32 rng(seed, 0x5eedULL + static_cast<uint64_t>(id));
+  // Uniform axis on the sphere (z uniform, angle uniform).
+  double z = rng.uniform(-1, 1), a = rng.uniform(0, 2 * M_PI), r = std::sqrt(std::max(0.0, 1 - z * z));
+  Vec3 axis{r * std::cos(a), r * std::sin(a), z};
+  double rate = length(velocity) / std::max(radius, 1e-9) * 0.5;
+  return axis * rate;
+}
+
+SceneObject pieces_object(const FractureResult& r, const std::string& name, uint64_t seed) {
+  SceneObject o;
+  o.name = name;
+  o.kind = SceneKind::Pieces;
+  for (const Piece& p : r.pieces) {
+    ScenePart sp;
+    sp.name = "piece_" + std::to_string(p.id);
+    sp.mesh = p.mesh;
+    sp.velocity = p.velocity;
+    sp.dynamic = true;
+    o.parts.push_back(std::move(sp));
+  }
+  o.summary = name + ": " + std::to_string(o.parts.size()) + " pieces, " + std::to_string(o.triangle_count()) +
+              " triangles";
+  return o;
+}
+
+std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, uint64_t seed) {
+  sim.clear();
+  Bounds b = obj.bounds();
+  if (!b.empty()) sim.params().ground_y = b.lo.y;
+  std::vector<int> ids;
+  for (size_t i = 0; i < obj.parts.size(); ++i) {
+    const ScenePart& p = obj.parts[i];
+    BodyInit body = body_from_mesh(p.mesh);
+    body.velocity = p.velocity;
+    body.angular_velocity = p.dynamic ? (length(p.angular_velocity) > 0 ? p.angular_velocity
+                                                                         : piece_spin(p.velocity, body.radius, seed, static_cast<int>(i)))
+                                      : Vec3{};
+    body.fixed = !p.dynamic;
+    ids.push_back(sim.add_body(body));
+  }
+  return ids;
+}
+
+CrackSession::CrackSession(const SceneObject& target) {
+  if (target.parts.size() == 1) {
+    mesh_ = target.parts[0].mesh;
+  } else {
+    std::vector<NamedMesh> parts;
+    for (const auto& p : target.parts) parts.push_back({p.name, p.mesh, Json::object(), {}});
+    mesh_ = merge_parts(parts);
+  }
+  bvh_.build(mesh_.positions, mesh_.triangles);
+}
+
+std::optional<SurfaceHit> CrackSession::pick(const Ray& ray) const {
+  auto h = bvh_.intersect(ray);
+  if (!h) return std::nullopt;
+  SurfaceHit s;
+  s.point = h->point;
+  s.triangle = h->triangle;
+  s.barycentric = {1 - h->u - h->v, h->u, h->v};
+  s.distance = h->t;
+  // Outward normal: the interpolated one when the mesh has normals, else the
+  // face's own (its winding is outward for a closed target).
+  const auto& t = mesh_.triangles[h->triangle];
+  Vec3 n;
+  if (mesh_.has_normals())
+    n = mesh_.normals[t[0]] * s.barycentric.x + mesh_.normals[t[1]] * s.barycentric.y + mesh_.normals[t[2]] * s.barycentric.z;
+  if (length(n) == 0)
+    n = cross(mesh_.positions[t[1]] - mesh_.positions[t[0]], mesh_.positions[t[2]] - mesh_.positions[t[0]]);
+  s.normal = normalized(n);
+  return s;
+}
+
+SurfaceHit CrackSession::snap(Vec3 p) const {
+  Bounds b = bounds(mesh_);
+  return snap_to_surface(mesh_, p, 0.1 * length(b.hi - b.lo));
+}
+
+CrackSession::Preview CrackSession::preview(const Library& lib, const SurfaceHit& hit, const FractureOptions& opt) {
+  Preview pv;
+  pv.hit = hit;
+  pv.entry = choose_library_entry(lib, opt.texture, opt.material, surface_uv(mesh_, hit));
+  const std::string& path = lib.entries[pv.entry].pattern;
+  const Pattern* pat = nullptr;
+  for (const auto& [p, ptr] : patterns_)
+    if (p == path) pat = ptr.get();
+  if (!pat) {
+    patterns_.emplace_back(path, std::make_unique<Pattern>(read_pattern(path)));
+    pat = patterns_.back().second.get();
+  }
+  pv.pattern = pat;
+  pv.placement = place_pattern(mesh_, *pat, hit, std::nullopt, opt);
+  for (const auto& v : pat->volumes) {
+    uint32_t base = static_cast<uint32_t>(pv.volumes.positions.size());
+    for (const Vec3& p : v.mesh.positions) pv.volumes.positions.push_back(pv.placement.to_world(p));
+    for (const auto& t : v.mesh.triangles) {
+      pv.volumes.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+      pv.volume_of.push_back(v.id);
+    }
+  }
+  pv.volumes.tri_material.assign(pv.volumes.triangles.size(), 0);
+  pv.volumes.materials.push_back({"pattern", {1, 1, 1, 1}, ""});
+  return pv;
+}
+
+FractureResult CrackSession::crack(const Preview& p, const FractureOptions& opt) const {
+  return fracture(mesh_, *p.pattern, p.placement, opt);
+}
+
+}  // namespace crackkit::view

@@ -1,0 +1,38 @@
+// crackview: the window, the panel and the headless mode (docs/crackview.md).
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "crackkit/cli.hpp"
+#include "crackkit/vec.hpp"
+
+namespace crackview {
+
+struct Options {
+  std::vector<std::string> files;
+  std::string library;
+  std::string size = "1280x720";
+  std::string screenshot;
+  int frames = -1;  // -1: 3 in headless, unlimited in a window
+  std::string camera;   // "AZ,EL,DIST"
+  std::string impact;   // "X,Y,Z"
+  double force = 1.0;
+  bool crack = false;
+  double time = 0.0;
+  bool wireframe = false;
+  bool hide_pattern = false;
+  bool hide_panel = false;
+  bool bench = false;
+  double speed = 1.0;
+  uint64_t seed = 1;
+  int slab = 16;          // resolution of the generated slab (no FILE)
+  int object = 0;         // which FILE is shown first
+};
+
+// The whole program: window (or headless screenshot), until Esc / --frames.
+// Throws crackkit::Error (bad input: exit 1; usage: 2; cannot write: 4).
+void run(const Options& opt, const crackkit::Tool& tool);
+
+}  // namespace crackview
