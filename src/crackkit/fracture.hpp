@@ -144,6 +144,9 @@ struct FractureStats {
   size_t target_triangles = 0, output_triangles = 0;
   size_t volumes_hit = 0;         // pattern volumes that cut the target
   double seconds_split = 0, seconds_total = 0;
+  // Where the split's time goes: box selection, building CGAL meshes (and the
+  // point-in-target tree), corefinement, region classification, assembly.
+  double seconds_select = 0, seconds_build = 0, seconds_corefine = 0, seconds_classify = 0, seconds_assemble = 0;
 };
 
 struct FractureResult {

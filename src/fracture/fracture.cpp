@@ -848,6 +848,11 @@ FractureResult fracture(const Mesh& target, const Pattern& pattern, const Placem
   r.stats.target_triangles = target.triangles.size();
   r.stats.volumes_hit = hit;
   r.stats.seconds_split = split_s;
+  r.stats.seconds_select = timings.select;
+  r.stats.seconds_build = timings.build;
+  r.stats.seconds_corefine = timings.corefine;
+  r.stats.seconds_classify = timings.classify;
+  r.stats.seconds_assemble = timings.assemble;
   r.stats.seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();
   return r;
 }
