@@ -2,28 +2,50 @@
 // deterministically, so the committed files can be checked and remade:
 //   crackdata textures data/textures
 //   crackdata meshes data/meshes
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <set>
 
 #include "crackkit/cli.hpp"
 #include "crackkit/error.hpp"
+#include "crackkit/mesh.hpp"
+#include "meshes.hpp"
 #include "textures.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string list_textures() {
+template <class Items>
+std::string list_items(const Items& items) {
   std::string s;
-  for (const auto& t : crackdata::textures()) {
+  for (const auto& t : items) {
     std::string f = t.file;
-    s += "  " + f + std::string(f.size() < 12 ? 12 - f.size() : 1, ' ') + t.what + "\n";
+    s += "  " + f + std::string(f.size() < 15 ? 15 - f.size() : 1, ' ') + t.what + "\n";
   }
   return s;
 }
 
+std::string list_textures() { return list_items(crackdata::textures()); }
+std::string list_meshes() { return list_items(crackdata::shapes::meshes()); }
+
 void write_item(const crackdata::TextureSpec& t, const std::string& path) { crackdata::write_png(path, t.make()); }
+
+// OBJ (+ .mtl beside it) with header lines saying what it is and how it was
+// made; no version or date, so the bytes only change when the shape does.
+void write_item(const crackdata::shapes::MeshSpec& s, const std::string& path) {
+  crackkit::Mesh m = s.make();
+  char vol[64];
+  std::snprintf(vol, sizeof vol, "%.6g", crackkit::signed_volume(m));
+  bool closed = crackkit::is_closed_manifold(m);
+  std::string name = fs::path(s.file).stem().string();
+  crackkit::write_meshes(path, {crackkit::NamedMesh{name, m, crackkit::Json::object(), {}}},
+                         {std::string("crackkit bundled mesh: ") + s.what,
+                          "generator: crackdata (regenerate: crackdata meshes data/meshes)",
+                          std::to_string(m.triangles.size()) + " triangles, " + std::to_string(m.positions.size()) +
+                              " vertices, " + (closed ? std::string("closed, volume ") + vol : "open")});
+}
 
 // Makes every item of `names` whose file is in `only` (all when empty) in dir.
 template <class Items>
@@ -55,17 +77,26 @@ int main(int argc, char** argv) {
   auto* tex = app.add_subcommand("textures", "Write the strength textures (PNG, white = weak) into OUTDIR");
   tex->add_option("OUTDIR", tex_dir, "Existing directory to write into (the bundled set: data/textures)")->required();
   tex->add_option("--only", tex_only, "Write only these file names (repeatable)");
+  std::string mesh_dir;
+  std::vector<std::string> mesh_only;
+  auto* msh = app.add_subcommand("meshes", "Write the test meshes (OBJ + MTL, +Y up, centred) into OUTDIR");
+  msh->add_option("OUTDIR", mesh_dir, "Existing directory to write into (the bundled set: data/meshes)")->required();
+  msh->add_option("--only", mesh_only, "Write only these file names (repeatable)");
   auto* list = app.add_subcommand("list", "List the files each subcommand writes, one per line with what it is");
   app.footer("\nTextures (crackdata textures OUTDIR):\n" + list_textures() +
+             "\nMeshes (crackdata meshes OUTDIR; each OBJ with its .mtl):\n" + list_meshes() +
              "\nRegenerate the bundled set (identical bytes):\n"
-             "  crackdata textures data/textures\n" +
+             "  crackdata textures data/textures\n"
+             "  crackdata meshes data/meshes\n" +
              "\nExit codes:\n  0  success\n  1  bad input data or geometry\n"
              "  2  usage error (bad option, out-of-range value)\n  4  cannot write output\n");
   return tool.run(argc, argv, [&] {
     if (tex->parsed()) {
       make_all(tool, crackdata::textures(), tex_dir, tex_only);
+    } else if (msh->parsed()) {
+      make_all(tool, crackdata::shapes::meshes(), mesh_dir, mesh_only);
     } else if (list->parsed()) {
-      std::cout << "textures:\n" << list_textures();
+      std::cout << "textures:\n" << list_textures() << "meshes:\n" << list_meshes();
     }
   });
 }
