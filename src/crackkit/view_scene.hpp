@@ -67,9 +67,14 @@ Vec3 piece_spin(Vec3 velocity, double radius, uint64_t seed, int id);
 // Pieces of a fracture as a scene object (the pieces' meshes and velocities).
 SceneObject pieces_object(const FractureResult& r, const std::string& name, uint64_t seed);
 
-// Fills a simulation with the dynamic parts (static parts become fixed
-// bodies), the ground at the object's lowest point. Returns body per part.
-std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, uint64_t seed);
+// Where the ground is for an object: `drop` x its largest extent below its
+// lowest point (0: it rests on the ground; the viewer's default 0.25 holds
+// the object up so its pieces fall and scatter).
+double ground_height(const Bounds& b, double drop);
+
+// Fills a simulation with the parts (static parts become fixed bodies), the
+// ground at `ground_y`. Returns the body of each part.
+std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, uint64_t seed, double ground_y);
 
 // The live Crack on a target object: impact picking, the pattern the
 // fracture would choose there (placed, for the preview), and the fracture.

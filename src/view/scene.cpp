@@ -277,10 +277,15 @@ SceneObject pieces_object(const FractureResult& r, const std::string& name, uint
   return o;
 }
 
-std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, uint64_t seed) {
+double ground_height(const Bounds& b, double drop) {
+  if (b.empty()) return 0;
+  Vec3 d = b.hi - b.lo;
+  return b.lo.y - drop * std::max({d.x, d.y, d.z});
+}
+
+std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, uint64_t seed, double ground_y) {
   sim.clear();
-  Bounds b = obj.bounds();
-  if (!b.empty()) sim.params().ground_y = b.lo.y;
+  sim.params().ground_y = ground_y;
   std::vector<int> ids;
   for (size_t i = 0; i < obj.parts.size(); ++i) {
     const ScenePart& p = obj.parts[i];

@@ -34,6 +34,10 @@ int main(int argc, char** argv) {
                "Print frame timings on stdout: static frames, then (with --crack) the Crack-to-first-frame "
                "time and animated frames, and their ratio");
   app.add_option("--speed", o.speed, "Animation speed factor")->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  app.add_option("--drop", o.drop,
+                 "Ground plane below the object's lowest point, as a fraction of its largest extent (0: on the ground)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
   app.add_option("--seed", o.seed, "Seed for the pattern spin and the pieces' spin")->capture_default_str();
   app.add_option("--slab", o.slab, "Resolution N of the generated slab shown without FILE (4 N^2 + 8 N triangles)")
       ->check(CLI::Range(1, 4096))

@@ -289,7 +289,7 @@ void Viewer::select(int i) {
   }
   frame_all();
   if (obj_->kind == SceneKind::Pieces) {
-    fill_simulation(sim_, *obj_, opt_.seed);
+    fill_simulation(sim_, *obj_, opt_.seed, ground_height(obj_->bounds(), opt_.drop));
     sim_target_ = 0;
     animating_ = true;
   }
@@ -367,9 +367,8 @@ void Viewer::do_crack() {
   gpu_pieces_.clear();
   pieces_ = std::make_unique<SceneObject>(pieces_object(r, obj_->name + " (cracked)", opt_.seed));
   for (const auto& p : pieces_->parts) gpu_pieces_.push_back(upload_mesh(p.mesh, -1));
-  fill_simulation(sim_, *pieces_, opt_.seed);
-  // The ground stays where the intact object stood.
-  sim_.params().ground_y = obj_->bounds().lo.y;
+  // The ground stays where it was drawn under the intact object.
+  fill_simulation(sim_, *pieces_, opt_.seed, ground_height(obj_->bounds(), opt_.drop));
   sim_target_ = 0;
   animating_ = true;
   paused_ = false;
@@ -411,7 +410,7 @@ void Viewer::render_scene(int vw, int vh) {
   bool moving = pieces_ || obj_->kind == SceneKind::Pieces;
   if (obj_->kind != SceneKind::Flat) {
     Bounds b = obj_->bounds();
-    double ground = moving ? sim_.params().ground_y : b.lo.y;
+    double ground = ground_height(b, opt_.drop);
     renderer_.draw_ground(ground, (b.lo + b.hi) * 0.5, std::max(2.0 * length(b.hi - b.lo), 1e-3));
   }
   const std::array<float, 3> wire{0.05f, 0.05f, 0.07f};
@@ -666,6 +665,16 @@ void Viewer::run() {
     if (!opt_.bench) do_crack();
   }
   if (animating_ && opt_.time > 0) sim_.advance(opt_.time);
+  if (animating_) {
+    // How far the pieces have gone apart (tests and --verbose read this).
+    Bounds b = obj_->bounds();
+    double far = 0.01 * length(b.hi - b.lo);
+    size_t moved = 0;
+    for (size_t i = 0; i < sim_.size(); ++i) moved += length(sim_.state(i).x - sim_.body(i).centre) > far;
+    tool_.info("t = " + std::to_string(sim_.time()) + " s: " + std::to_string(sim_.size()) + " pieces, " +
+               std::to_string(moved) + " moved over 1% of the object's diagonal, " +
+               std::to_string(sim_.awake_count()) + " still moving");
+  }
 
   if (headless_ || opt_.bench) {
     int n = opt_.frames > 0 ? opt_.frames : (opt_.bench ? 120 : 3);

@@ -26,6 +26,7 @@ struct Options {
   bool hide_panel = false;
   bool bench = false;
   double speed = 1.0;
+  double drop = 0.25;     // ground below the object, x its largest extent
   uint64_t seed = 1;
   int slab = 16;          // resolution of the generated slab (no FILE)
   int object = 0;         // which FILE is shown first

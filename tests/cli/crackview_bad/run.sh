@@ -1,0 +1,20 @@
+# Bad input in headless mode: exit 1 with the message, no PNG written.
+source "$SRC/tests/cli/crackview_lib.sh"
+printf 'not a mesh\n' >broken.obj
+printf '{"format": "crackkit.unknown", "version": 1}\n' >odd.json
+printf '{"no": "format"}\n' >plain.json
+printf 'hello\n' >notes.txt
+for f in missing.obj broken.obj odd.json plain.json notes.txt; do
+  shot "$f" --screenshot out.png 2>err.txt
+  echo "$f: exit $? $(grep -c 'crackview: error: ' err.txt) error line(s)"
+  [ -e out.png ] && echo "  out.png was written"
+  sed -n 's/^crackview: error: //p' err.txt | sed "s|$PWD/||g"
+done
+xvfb-run -a -s "-screen 0 1280x720x24" crackview --size 10x10 --screenshot out.png 2>err.txt
+echo "bad size: exit $?"
+sed -n 's/^crackview: error: //p' err.txt
+make_slab slab.obj
+shot slab.obj --library missing.json --screenshot out.png 2>err.txt
+echo "missing library: exit $?"
+[ -e out.png ] && echo "  out.png was written"
+true
