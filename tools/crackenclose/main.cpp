@@ -1,9 +1,21 @@
-// crackenclose: not built yet. Its issue brings the real stage; until then it refuses
-// to run (exit 2) instead of pretending to work.
+// crackenclose: each layer's cracks as a closed planar straight-line graph (docs/crackenclose.md).
 #include "crackkit/cli.hpp"
-#include "crackkit/error.hpp"
+#include "crackkit/enclose.hpp"
 
 int main(int argc, char** argv) {
-  crackkit::Tool tool("crackenclose", "crackenclose (stage not implemented yet: running it exits 2)");
-  return tool.run(argc, argv, [] { crackkit::fail_usage("this stage is not implemented yet"); });
+  crackkit::Tool tool("crackenclose",
+                      "Turns each layer of LAYERS.json into a planar straight-line graph that encloses the "
+                      "cracked zone, with provenance on every edge, and writes PSLG.json.");
+  auto& app = tool.app();
+  crackkit::EncloseOptions o;
+  app.add_option("LAYERS", o.input, "crackkit.layers file ('-' = stdin)")->required();
+  app.add_option("-o,--output", o.output, "PSLG.json to write ('-' = stdout)")->required();
+  app.add_option("--mode", o.mode,
+                 "clockwise: join the crack tips around the pattern, never across a crack (report 4.3.3.1); "
+                 "rect: the grid's boundary encloses all; extend: rect, with dangling tips extended to the "
+                 "next crack or the boundary")
+      ->check(CLI::IsMember({"clockwise", "rect", "extend"}))
+      ->capture_default_str();
+  app.add_option("--debug-png", o.debug_png, "Also draw every layer's graph (over the texture) into this PNG");
+  return tool.run(argc, argv, [&] { crackkit::run_crackenclose(o); });
 }

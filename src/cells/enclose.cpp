@@ -1,0 +1,778 @@
+// crackenclose: from crack paths to a closed planar straight-line graph per
+// layer (report §4.3.3.1; DESIGN.md §4 "enclose").
+//
+// Every crack is cut at its topology nodes (its ends and every node where
+// another crack starts or ends on it) into pieces; a piece is one chain of the
+// PSLG, its runs of equal grid steps merged into single segments (diagonal
+// steps stay diagonal). The chains get the same ids in every layer, so the
+// layers have the same cells. Then, by mode:
+//
+//  clockwise  The report joins the crack end points sorted by angle around the
+//             impact. Its flaw (figure 4.4): a joining edge can cross a crack.
+//             Here the end points are taken in the order they appear around
+//             the outer boundary of the crack graph (read from the exact
+//             arrangement; for cracks that radiate from the impact this is
+//             the angular order) and each join is routed inside the outside
+//             region: the straight segment when it touches no crack, else a
+//             walk that hugs the cracks' outer side through points a quarter
+//             node off the grid lines (never on any grid step), pulled taut
+//             with exact segment tests. Joins touch cracks only at their two
+//             tips, so each pair of consecutive tips closes exactly one cell
+//             in every layer. A join that is valid in every layer is shared
+//             by all of them (vertical outer walls).
+//  rect       The grid's boundary encloses everything; dangling tips stay
+//             dangling inside their cells.
+//  extend     Like rect, and every dangling tip is continued straight along
+//             its last direction (one of the 8 grid directions, read on
+//             layer 0) node by node until it meets a crack, an earlier
+//             extension or the boundary.
+//
+// The crushed disc of an area impact is a polygon through the roots' start
+// nodes and points on the disc's circle: its own cell.
+//
+// Planarity of the result is checked with exact predicates (CGAL, in
+// arrangement.cpp) before anything is written.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+#include "crackkit/cells.hpp"
+#include "crackkit/enclose.hpp"
+#include "crackkit/error.hpp"
+#include "crackkit/files.hpp"
+
+namespace crackkit {
+
+namespace {
+
+using Node = EncloseNode;
+
+std::string node_text(Node n) { return "[" + std::to_string(n.i) + "," + std::to_string(n.j) + "]"; }
+std::string pt_text(Vec2 p) {
+  char b[80];
+  std::snprintf(b, sizeof b, "(%g, %g)", p.x, p.y);
+  return b;
+}
+Vec2 to_vec(Node n) { return {static_cast<double>(n.i), static_cast<double>(n.j)}; }
+long long node_key(Node n) { return (static_cast<long long>(n.j) << 32) ^ static_cast<unsigned>(n.i); }
+
+// Chain identity, shared by all layers.
+enum Kind { kCrack = 0, kExtension = 1, kDisc = 2, kJoin = 3, kBorder = 4 };
+const char* kind_name(int k) {
+  static const char* n[] = {"crack", "extension", "disc", "join", "border"};
+  return n[k];
+}
+struct Key {
+  int kind = 0, a = -1, b = -1, c = -1;
+  auto tie() const { return std::tie(kind, a, b, c); }
+  bool operator<(const Key& o) const { return tie() < o.tie(); }
+  bool operator==(const Key& o) const { return tie() == o.tie(); }
+};
+std::string key_text(const Key& k) {
+  switch (k.kind) {
+    case kCrack:
+      return "piece " + std::to_string(k.b) + (k.c > 0 ? "." + std::to_string(k.c) : "") + " of crack " + std::to_string(k.a);
+    case kExtension:
+      return "the extension of crack " + std::to_string(k.a) + (k.b ? "'s end" : "'s start");
+    case kDisc:
+      return "the crushed disc's rim";
+    case kJoin:
+      return "join " + std::to_string(k.a);
+    default:
+      return "a border piece";
+  }
+}
+
+// One layer's graph under construction.
+struct Graph {
+  std::map<std::pair<double, double>, int> vid;
+  std::vector<Vec2> v;
+  struct E {
+    int a, b;
+    Key key;
+    int s0 = -1, s1 = -1;
+  };
+  std::vector<E> e;
+  int vertex(Vec2 p) {
+    auto it = vid.emplace(std::make_pair(p.x, p.y), static_cast<int>(v.size()));
+    if (it.second) v.push_back(p);
+    return it.first->second;
+  }
+  void edge(Vec2 a, Vec2 b, Key k, int s0 = -1, int s1 = -1) { e.push_back({vertex(a), vertex(b), k, s0, s1}); }
+};
+
+const int DI[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+const int DJ[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+int dir_of(Node a, Node b) {
+  int di = b.i - a.i, dj = b.j - a.j;
+  for (int d = 0; d < 8; ++d)
+    if (DI[d] == di && DJ[d] == dj) return d;
+  return -1;
+}
+
+// Adds the nodes path[s..t] as segments, runs of one direction merged.
+int add_path(Graph& g, const std::vector<Node>& path, int s, int t, Key k) {
+  int merged = 0;
+  int run_start = s;
+  for (int i = s + 1; i <= t; ++i) {
+    bool last = i == t;
+    if (!last && dir_of(path[i - 1], path[i]) == dir_of(path[i], path[i + 1])) {
+      ++merged;
+      continue;
+    }
+    g.edge(to_vec(path[run_start]), to_vec(path[i]), k, run_start, i);
+    run_start = i;
+  }
+  return merged;
+}
+
+// ----- obstacle tests (exact predicates) -----------------------------------
+
+struct Seg {
+  Vec2 a, b;
+};
+
+// Do segments pq and ab meet anywhere but at one shared end point (and not
+// along a collinear overlap)?
+bool blocks(Vec2 p, Vec2 q, Vec2 a, Vec2 b) {
+  if (!cells::segments_intersect(p, q, a, b)) return false;
+  auto same = [](Vec2 x, Vec2 y) { return x.x == y.x && x.y == y.y; };
+  Vec2 shared, u, w;
+  if (same(p, a)) shared = p, u = q, w = b;
+  else if (same(p, b)) shared = p, u = q, w = a;
+  else if (same(q, a)) shared = q, u = p, w = b;
+  else if (same(q, b)) shared = q, u = p, w = a;
+  else return true;
+  if (cells::orientation(shared, u, w) != 0) return false;
+  return dot(u - shared, w - shared) > 0;  // collinear: overlapping if they leave the shared point together
+}
+
+// A uniform bucket grid over segments, for "does this segment touch any?".
+class SegIndex {
+ public:
+  SegIndex(double x0, double y0, double x1, double y1) : x0_(x0 - 2), y0_(y0 - 2) {
+    nx_ = std::max(1, static_cast<int>((x1 - x0 + 4) / kCell) + 1);
+    ny_ = std::max(1, static_cast<int>((y1 - y0 + 4) / kCell) + 1);
+    cells_.resize(static_cast<size_t>(nx_) * ny_);
+  }
+  void add(Seg s) {
+    int id = static_cast<int>(segs_.size());
+    segs_.push_back(s);
+    stamp_.push_back(0);
+    for_cells(s, [&](size_t c) { cells_[c].push_back(id); });
+  }
+  // Any stored segment that blocks pq?
+  bool hits(Vec2 p, Vec2 q) {
+    ++now_;
+    bool hit = false;
+    for_cells({p, q}, [&](size_t c) {
+      if (hit) return;
+      for (int id : cells_[c]) {
+        if (stamp_[id] == now_) continue;
+        stamp_[id] = now_;
+        if (blocks(p, q, segs_[id].a, segs_[id].b)) {
+          hit = true;
+          return;
+        }
+      }
+    });
+    return hit;
+  }
+
+ private:
+  static constexpr double kCell = 16;
+  template <class F>
+  void for_cells(Seg s, F f) {
+    auto cx = [&](double x) { return std::clamp(static_cast<int>((x - x0_) / kCell), 0, nx_ - 1); };
+    auto cy = [&](double y) { return std::clamp(static_cast<int>((y - y0_) / kCell), 0, ny_ - 1); };
+    int i0 = cx(std::min(s.a.x, s.b.x)), i1 = cx(std::max(s.a.x, s.b.x));
+    int j0 = cy(std::min(s.a.y, s.b.y)), j1 = cy(std::max(s.a.y, s.b.y));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) f(static_cast<size_t>(j) * nx_ + i);
+  }
+  double x0_, y0_;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<int>> cells_;
+  std::vector<Seg> segs_;
+  std::vector<unsigned> stamp_;
+  unsigned now_ = 0;
+};
+
+// ----- per-layer crack topology ---------------------------------------------
+
+struct Topo {
+  std::vector<std::vector<int>> cuts;  // per crack: topology indices, ascending, with 0 and last
+};
+
+Topo topology(const EncloseLayer& L) {
+  std::unordered_map<long long, int> count;  // cracks through a node
+  std::unordered_map<long long, int> ends;   // starts/ends of cracks at a node
+  for (const EncloseCrack& c : L.cracks) {
+    std::set<long long> mine;
+    for (Node n : c.path) mine.insert(node_key(n));
+    for (long long k : mine) ++count[k];
+    ++ends[node_key(c.path.front())];
+    ++ends[node_key(c.path.back())];
+  }
+  Topo t;
+  for (const EncloseCrack& c : L.cracks) {
+    std::vector<int> cuts;
+    const int n = static_cast<int>(c.path.size());
+    for (int i = 0; i < n; ++i) {
+      long long k = node_key(c.path[i]);
+      if (i == 0 || i == n - 1 || count[k] > 1 || ends.count(k)) cuts.push_back(i);
+    }
+    t.cuts.push_back(std::move(cuts));
+  }
+  return t;
+}
+
+// ----- the crushed disc -------------------------------------------------------
+
+void add_disc(Graph& g, const LayersInput& in, const EncloseLayer& L) {
+  const double ci = in.crush_ci, cj = in.crush_cj, R = in.crush_radius;
+  struct Anchor {
+    double ang;
+    Node n;
+    int root;
+  };
+  std::vector<Anchor> an;
+  for (const EncloseCrack& c : L.cracks)
+    if (!c.branch) {
+      Node s = c.path.front();
+      an.push_back({std::atan2(s.j - cj, s.i - ci), s, c.id});
+    }
+  std::sort(an.begin(), an.end(), [](const Anchor& a, const Anchor& b) { return a.ang < b.ang; });
+  // Rim points: each anchor, then circle points at radius R strictly between
+  // it and the next (about one per 1.5 grid units of arc, at least 2).
+  auto circle = [&](double a) { return Vec2{ci + R * std::cos(a), cj + R * std::sin(a)}; };
+  if (an.empty()) {
+    int n = std::max(8, static_cast<int>(std::ceil(2 * M_PI * R / 1.5)));
+    for (int k = 0; k < n; ++k)
+      g.edge(circle(2 * M_PI * k / n), circle(2 * M_PI * (k + 1) / n), Key{kDisc, -1, -1, -1});
+    return;
+  }
+  for (size_t k = 0; k < an.size(); ++k) {
+    const Anchor& a = an[k];
+    const Anchor& b = an[(k + 1) % an.size()];
+    double span = b.ang - a.ang;
+    if (span <= 0) span += 2 * M_PI;
+    int n = std::max(2, static_cast<int>(std::ceil(span * R / 1.5)));
+    Vec2 prev = to_vec(a.n);
+    Key key{kDisc, a.root, -1, -1};
+    for (int s = 1; s < n; ++s) {
+      Vec2 q = circle(a.ang + span * s / n);
+      g.edge(prev, q, key);
+      prev = q;
+    }
+    g.edge(prev, to_vec(b.n), key);
+  }
+}
+
+// ----- clockwise joins ----------------------------------------------------------
+
+// The eight points a quarter/half node off a grid node that lie on no grid
+// step (axis steps need an integer coordinate, diagonal steps equal or
+// complementary fractions): (±1/2, ±1/4) and (±1/4, ±1/2), by angle.
+const double SAFE[8][2] = {{0.5, 0.25},   {0.25, 0.5},   {-0.25, 0.5}, {-0.5, 0.25},
+                           {-0.5, -0.25}, {-0.25, -0.5}, {0.25, -0.5}, {0.5, -0.25}};
+
+double ang_of(Vec2 d) {
+  double a = std::atan2(d.y, d.x);
+  return a < 0 ? a + 2 * M_PI : a;
+}
+double ccw_from(double from, double to) {  // angle swept counter-clockwise from `from` to `to`, in [0, 2pi)
+  double d = to - from;
+  while (d < 0) d += 2 * M_PI;
+  while (d >= 2 * M_PI) d -= 2 * M_PI;
+  return d;
+}
+
+struct Tip {
+  Vec2 p;
+  Vec2 e;  // direction from the tip along its only edge
+};
+
+// Is direction d from tip t on the side a join leaving (true) or arriving
+// (false) at it may use? Leaving joins keep counter-clockwise of the tip's
+// edge, arriving ones clockwise, so the two cells at a tip never overlap.
+bool tip_side_ok(const Tip& t, Vec2 d, bool leaving) {
+  double c = cross(t.e, d);
+  if (c == 0) return dot(t.e, d) < 0;
+  return leaving ? c > 0 : c < 0;
+}
+
+struct Contour {
+  std::vector<int> halfs;     // the outer CCB (outside on the left)
+  std::vector<int> tip_pos;   // positions in halfs arriving at a tip, in tip order
+  std::vector<Vec2> tips;
+};
+
+// The outer boundary of the crack graph of one layer, from the arrangement.
+Contour outer_contour(const Graph& g, const std::string& file, const std::string& where, Vec2 impact,
+                      cells::PlanarMap& m) {
+  std::vector<std::array<int, 2>> segs;
+  for (const auto& e : g.e) segs.push_back({e.a, e.b});
+  if (auto x = cells::build_planar_map(g.v, segs, m))
+    fail_input(file, where + ": " + key_text(g.e[x->seg_a].key) + " and " + key_text(g.e[x->seg_b].key) +
+                         " cross at " + pt_text(x->at));
+  int unb = -1;
+  for (size_t f = 0; f < m.faces.size(); ++f)
+    if (m.faces[f].unbounded) unb = static_cast<int>(f);
+  const auto& inner = m.faces[unb].inner;
+  if (inner.empty()) fail_input(file, where + ": no cracks to enclose (clockwise needs cracks; --mode rect makes the whole grid one cell)");
+  if (inner.size() > 1)
+    fail_input(file, where + ": the cracks form " + std::to_string(inner.size()) +
+                         " separate groups; clockwise joins one connected pattern (try --mode rect or extend)");
+  Contour c;
+  int h = inner[0];
+  do {
+    c.halfs.push_back(h);
+    h = m.half[h].next;
+  } while (h != inner[0]);
+  std::vector<int> deg(m.points.size(), 0);
+  for (const auto& hh : m.half) ++deg[hh.from];
+  std::vector<std::pair<double, int>> order;
+  for (size_t i = 0; i < c.halfs.size(); ++i) {
+    int v = m.half[c.halfs[i]].to;
+    if (deg[v] == 1) {
+      Vec2 p = m.points[v];
+      Vec2 d = p - impact;
+      order.push_back({(d.x == 0 && d.y == 0) ? -1.0 : ang_of(d), static_cast<int>(i)});
+    }
+  }
+  if (order.empty()) return c;
+  // Start at the tip with the smallest angle around the impact; keep contour order.
+  size_t first = 0;
+  for (size_t i = 1; i < order.size(); ++i)
+    if (order[i].first < order[first].first) first = i;
+  for (size_t k = 0; k < order.size(); ++k) {
+    int pos = order[(first + k) % order.size()].second;
+    c.tip_pos.push_back(pos);
+    c.tips.push_back(m.points[m.half[c.halfs[pos]].to]);
+  }
+  return c;
+}
+
+// The nodes of the contour from tip k to tip k+1 (both included), unit steps
+// along grid-aligned segments.
+std::vector<Vec2> sub_walk(const Contour& c, const cells::PlanarMap& m, size_t k) {
+  const size_t n = c.halfs.size();
+  size_t p0 = c.tip_pos[k], p1 = c.tip_pos[(k + 1) % c.tip_pos.size()];
+  std::vector<Vec2> nodes{m.points[m.half[c.halfs[p0]].to]};
+  size_t i = (p0 + 1) % n;
+  while (true) {
+    const auto& h = m.half[c.halfs[i]];
+    Vec2 a = m.points[h.from], b = m.points[h.to];
+    Vec2 d = b - a;
+    double steps = std::max(std::fabs(d.x), std::fabs(d.y));
+    bool grid = a.x == std::floor(a.x) && a.y == std::floor(a.y) && b.x == std::floor(b.x) && b.y == std::floor(b.y) &&
+                (d.x == 0 || d.y == 0 || std::fabs(d.x) == std::fabs(d.y));
+    if (grid && steps > 1) {
+      for (int s = 1; s < static_cast<int>(steps); ++s) nodes.push_back(a + d * (s / steps));
+    }
+    nodes.push_back(b);
+    if (i == p1) break;
+    i = (i + 1) % n;
+  }
+  return nodes;
+}
+
+// The raw offset walk along a sub-walk's outer side.
+std::vector<Vec2> offset_walk(const std::vector<Vec2>& nodes) {
+  std::vector<Vec2> w{nodes.front()};
+  auto push = [&](Vec2 q) {
+    if (!(w.back().x == q.x && w.back().y == q.y)) w.push_back(q);
+  };
+  const size_t n = nodes.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 c = nodes[i];
+    std::vector<std::pair<double, Vec2>> pts;  // (ccw offset from a_out, point)
+    if (i == 0) {
+      double a_out = ang_of(nodes[1] - c);
+      double best = 1e9;
+      Vec2 bp{};
+      for (const auto& s : SAFE) {
+        double o = ccw_from(a_out, ang_of({s[0], s[1]}));
+        if (o > 0 && o < best) best = o, bp = {c.x + s[0], c.y + s[1]};
+      }
+      push(bp);
+      continue;
+    }
+    if (i == n - 1) {
+      double a_in = ang_of(nodes[i - 1] - c);
+      double best = 1e9;
+      Vec2 bp{};
+      for (const auto& s : SAFE) {
+        double o = ccw_from(ang_of({s[0], s[1]}), a_in);
+        if (o > 0 && o < best) best = o, bp = {c.x + s[0], c.y + s[1]};
+      }
+      push(bp);
+      push(c);
+      continue;
+    }
+    double a_in = ang_of(nodes[i - 1] - c), a_out = ang_of(nodes[i + 1] - c);
+    double sweep = ccw_from(a_out, a_in);
+    if (sweep == 0) sweep = 2 * M_PI;
+    for (const auto& s : SAFE) {
+      double o = ccw_from(a_out, ang_of({s[0], s[1]}));
+      if (o > 0 && o < sweep) pts.push_back({o, {c.x + s[0], c.y + s[1]}});
+    }
+    std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& q : pts) push(q.second);
+  }
+  return w;
+}
+
+// ----- the per-layer builder ----------------------------------------------------
+
+struct LayerBuild {
+  Graph g;
+  std::vector<Vec2> tips;                // clockwise: in join order
+  std::vector<std::vector<Vec2>> joins;  // clockwise: each join's points, tip to tip
+};
+
+}  // namespace
+
+EncloseMode parse_enclose_mode(const std::string& s) {
+  if (s == "clockwise") return EncloseMode::Clockwise;
+  if (s == "rect") return EncloseMode::Rect;
+  if (s == "extend") return EncloseMode::Extend;
+  fail_usage("--mode: \"" + s + "\" is not one of clockwise, rect, extend");
+}
+const char* enclose_mode_name(EncloseMode m) {
+  return m == EncloseMode::Clockwise ? "clockwise" : (m == EncloseMode::Rect ? "rect" : "extend");
+}
+
+Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, EncloseStats* stats) {
+  EncloseStats st;
+  const int W = in.w, H = in.h;
+  const size_t nl = in.layers.size();
+  std::vector<LayerBuild> lb(nl);
+  std::vector<Topo> topo;
+  for (const EncloseLayer& L : in.layers) topo.push_back(topology(L));
+  auto where_of = [&](size_t k) { return "layer " + std::to_string(in.layers[k].index); };
+
+  // Extend mode: which tips, in which direction (from layer 0).
+  struct Ext {
+    int crack;
+    int end;  // 1: at the path's end, 0: at its start
+    int dir;
+  };
+  std::vector<Ext> exts;
+  auto on_border = [&](Node n) { return n.i == 0 || n.j == 0 || n.i == W - 1 || n.j == H - 1; };
+  if (mode == EncloseMode::Extend) {
+    const EncloseLayer& L = in.layers[0];
+    std::unordered_map<long long, std::set<long long>> nb;
+    for (const EncloseCrack& c : L.cracks)
+      for (size_t i = 1; i < c.path.size(); ++i) {
+        nb[node_key(c.path[i - 1])].insert(node_key(c.path[i]));
+        nb[node_key(c.path[i])].insert(node_key(c.path[i - 1]));
+      }
+    for (const EncloseCrack& c : L.cracks) {
+      if (c.path.size() < 2) continue;
+      for (int end : {0, 1}) {
+        Node t = end ? c.path.back() : c.path.front();
+        if (on_border(t) || nb[node_key(t)].size() != 1) continue;
+        // Direction: from the node up to 4 steps back to the tip, snapped to the 8 grid directions.
+        int n = static_cast<int>(c.path.size());
+        int back = std::min(4, n - 1);
+        Node p = end ? c.path[n - 1 - back] : c.path[back];
+        double a = std::atan2(static_cast<double>(t.j - p.j), static_cast<double>(t.i - p.i));
+        int d = static_cast<int>(std::lround(a / (M_PI / 4)));
+        d = ((d % 8) + 8) % 8;
+        exts.push_back({c.id, end, d});
+      }
+    }
+    st.tips = static_cast<int>(exts.size());
+  }
+
+  for (size_t k = 0; k < nl; ++k) {
+    const EncloseLayer& L = in.layers[k];
+    Graph& g = lb[k].g;
+    // Splits of crack pieces (extend mode): crack -> path indices where something ends on it.
+    std::map<int, std::set<int>> extra_cuts;
+    std::vector<std::vector<Node>> ext_paths(exts.size());
+    std::vector<std::set<int>> ext_cuts(exts.size());
+    std::vector<int> border_anchor_nodes;  // filled below
+    if (mode == EncloseMode::Extend) {
+      // Occupancy: node -> (crack or -(ext+2), index); steps as undirected node pairs.
+      std::unordered_map<long long, std::pair<int, int>> occ;
+      std::set<std::pair<long long, long long>> steps;
+      auto step_key = [&](Node a, Node b) {
+        long long x = node_key(a), y = node_key(b);
+        return std::make_pair(std::min(x, y), std::max(x, y));
+      };
+      for (const EncloseCrack& c : L.cracks)
+        for (size_t i = 0; i < c.path.size(); ++i) {
+          occ.emplace(node_key(c.path[i]), std::make_pair(c.id, static_cast<int>(i)));
+          if (i > 0) steps.insert(step_key(c.path[i - 1], c.path[i]));
+        }
+      std::map<int, const EncloseCrack*> by_id;
+      for (const EncloseCrack& c : L.cracks) by_id[c.id] = &c;
+      for (size_t x = 0; x < exts.size(); ++x) {
+        const EncloseCrack& c = *by_id.at(exts[x].crack);
+        Node t = exts[x].end ? c.path.back() : c.path.front();
+        std::vector<Node>& path = ext_paths[x];
+        path.push_back(t);
+        const int d = exts[x].dir;
+        Node prev = t;
+        while (true) {
+          Node q{prev.i + DI[d], prev.j + DJ[d]};
+          if (DI[d] != 0 && DJ[d] != 0) {
+            Node c1{prev.i + DI[d], prev.j}, c2{prev.i, prev.j + DJ[d]};
+            if (steps.count(step_key(c1, c2))) {
+              // Would cross a diagonal step: end on one of its nodes instead.
+              Node r = steps.count(step_key(prev, c1)) ? c2 : c1;
+              path.push_back(r);
+              break;
+            }
+          }
+          path.push_back(q);
+          if (occ.count(node_key(q)) || on_border(q)) break;
+          prev = q;
+        }
+        Node hit = path.back();
+        auto it = occ.find(node_key(hit));
+        if (it != occ.end()) {
+          if (it->second.first >= 0)
+            extra_cuts[it->second.first].insert(it->second.second);
+          else
+            ext_cuts[-(it->second.first + 2)].insert(it->second.second);
+        }
+        for (size_t i = 1; i + 1 < path.size(); ++i) occ.emplace(node_key(path[i]), std::make_pair(-static_cast<int>(x) - 2, static_cast<int>(i)));
+        for (size_t i = 1; i < path.size(); ++i) steps.insert(step_key(path[i - 1], path[i]));
+      }
+    }
+    // Crack pieces.
+    for (size_t ci = 0; ci < L.cracks.size(); ++ci) {
+      const EncloseCrack& c = L.cracks[ci];
+      std::vector<int> cuts = topo[k].cuts[ci];
+      std::set<int> sub_cuts;
+      if (extra_cuts.count(c.id))
+        for (int x : extra_cuts[c.id])
+          if (!std::binary_search(cuts.begin(), cuts.end(), x)) sub_cuts.insert(x);
+      for (size_t p = 0; p + 1 < cuts.size(); ++p) {
+        int sub = 0, s = cuts[p];
+        for (int x : sub_cuts)
+          if (x > cuts[p] && x < cuts[p + 1]) {
+            st.merged_steps += add_path(g, c.path, s, x, Key{kCrack, c.id, static_cast<int>(p), sub++});
+            s = x;
+          }
+        st.merged_steps += add_path(g, c.path, s, cuts[p + 1], Key{kCrack, c.id, static_cast<int>(p), sub});
+      }
+    }
+    for (size_t x = 0; x < exts.size(); ++x) {
+      const auto& path = ext_paths[x];
+      int sub = 0, s = 0;
+      for (int cut : ext_cuts[x]) {
+        add_path(g, path, s, cut, Key{kExtension, exts[x].crack, exts[x].end, sub++});
+        s = cut;
+      }
+      add_path(g, path, s, static_cast<int>(path.size()) - 1, Key{kExtension, exts[x].crack, exts[x].end, sub});
+    }
+    if (in.crush) add_disc(g, in, L);
+
+    if (mode != EncloseMode::Clockwise) {
+      // The grid's boundary, cut at every vertex on it; pieces keyed by the
+      // vertex they start from (corner, crack end, extension end).
+      std::vector<std::pair<double, Vec2>> on;  // (perimeter position, point)
+      const double w1 = W - 1, h1 = H - 1;
+      auto perim = [&](Vec2 p) {
+        if (p.y == 0) return p.x;
+        if (p.x == w1) return w1 + p.y;
+        if (p.y == h1) return w1 + h1 + (w1 - p.x);
+        return 2 * w1 + h1 + (h1 - p.y);
+      };
+      for (Vec2 c : {Vec2{0, 0}, Vec2{w1, 0}, Vec2{w1, h1}, Vec2{0, h1}}) on.push_back({perim(c), c});
+      for (const Vec2& p : g.v)
+        if ((p.x == 0 || p.y == 0 || p.x == w1 || p.y == h1) && !((p.x == 0 || p.x == w1) && (p.y == 0 || p.y == h1)))
+          on.push_back({perim(p), p});
+      std::sort(on.begin(), on.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      // Anchor codes: corners 0-3; crack c's start/end 4 + 2c (+1); extension x 1e6 + x.
+      std::map<std::pair<double, double>, int> code;
+      code[{0, 0}] = 0, code[{w1, 0}] = 1, code[{w1, h1}] = 2, code[{0, h1}] = 3;
+      for (const EncloseCrack& c : L.cracks) {
+        code.emplace(std::make_pair(double(c.path.front().i), double(c.path.front().j)), 4 + 2 * c.id);
+        code.emplace(std::make_pair(double(c.path.back().i), double(c.path.back().j)), 5 + 2 * c.id);
+      }
+      for (size_t x = 0; x < exts.size(); ++x)
+        code.emplace(std::make_pair(double(ext_paths[x].back().i), double(ext_paths[x].back().j)), 1000000 + static_cast<int>(x));
+      for (size_t i = 0; i < on.size(); ++i) {
+        Vec2 a = on[i].second, b = on[(i + 1) % on.size()].second;
+        auto it = code.find({a.x, a.y});
+        g.edge(a, b, Key{kBorder, it == code.end() ? -1 : it->second, -1, -1});
+      }
+    } else {
+      // Clockwise: join consecutive tips of the outer contour.
+      cells::PlanarMap m;
+      Contour c = outer_contour(g, file, where_of(k), to_vec(in.impact), m);
+      lb[k].tips = c.tips;
+      if (k > 0) {
+        bool same = lb[k].tips.size() == lb[0].tips.size();
+        for (size_t t = 0; same && t < lb[k].tips.size(); ++t)
+          same = lb[k].tips[t].x == lb[0].tips[t].x && lb[k].tips[t].y == lb[0].tips[t].y;
+        if (!same)
+          fail_input(file, where_of(k) + ": its crack tips lie in another order around the pattern than in " +
+                               where_of(0) + " (the layers' topologies differ)");
+      }
+      const size_t nt = c.tips.size();
+      std::vector<Tip> tips(nt);
+      for (size_t t = 0; t < nt; ++t) {
+        const auto& h = m.half[c.halfs[c.tip_pos[t]]];  // arrives at the tip
+        tips[t] = {m.points[h.to], m.points[h.from] - m.points[h.to]};
+      }
+      double x0 = 0, y0 = 0, x1 = W - 1.0, y1 = H - 1.0;
+      for (const Vec2& p : g.v) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+      SegIndex idx(x0, y0, x1, y1);
+      for (const auto& e : g.e) idx.add({g.v[e.a], g.v[e.b]});
+      st.tips = static_cast<int>(nt);
+      for (size_t t = 0; t < nt; ++t) {
+        const Tip& ta = tips[t];
+        const Tip& tb = tips[(t + 1) % nt];
+        // Checks a whole candidate path against the cracks, the joins so far and itself.
+        auto path_ok = [&](const std::vector<Vec2>& pth) {
+          if (pth.size() < 2) return false;
+          if (!tip_side_ok(ta, pth[1] - pth[0], true)) return false;
+          if (!tip_side_ok(tb, pth[pth.size() - 2] - pth.back(), false)) return false;
+          for (size_t i = 0; i + 1 < pth.size(); ++i) {
+            if (idx.hits(pth[i], pth[i + 1])) return false;
+            for (size_t j = 0; j + 1 < i; ++j) {
+              bool loop_ends = nt == 1 && j == 0 && i + 2 == pth.size();
+              if (loop_ends ? blocks(pth[i], pth[i + 1], pth[j], pth[j + 1])
+                            : cells::segments_intersect(pth[i], pth[i + 1], pth[j], pth[j + 1]))
+                return false;
+            }
+            if (i > 0 && blocks(pth[i], pth[i + 1], pth[i - 1], pth[i])) return false;
+          }
+          return true;
+        };
+        std::vector<Vec2> path;
+        // 1. Layer 0's join, if it is valid here too (shared geometry: vertical walls).
+        if (k > 0 && path_ok(lb[0].joins[t])) {
+          path = lb[0].joins[t];
+          ++st.joins_shared;
+        } else if (nt > 1 && path_ok({ta.p, tb.p})) {
+          path = {ta.p, tb.p};
+          ++st.joins_straight;
+        } else {
+          // 2. The offset walk along the contour's outer side, pulled taut.
+          std::vector<Vec2> w = offset_walk(sub_walk(c, m, t));
+          const size_t last = w.size() - 1;
+          std::vector<Vec2> res{w[0]};
+          size_t i = 0;
+          auto seg_ok = [&](size_t a, size_t b) {
+            if (a == 0 && !tip_side_ok(ta, w[b] - w[0], true)) return false;
+            if (b == last && !tip_side_ok(tb, w[a] - w[last], false)) return false;
+            if (idx.hits(w[a], w[b])) return false;
+            for (size_t j = 0; j + 1 < res.size(); ++j) {
+              bool adjacent = j + 2 == res.size();
+              bool loop_ends = nt == 1 && j == 0 && b == last;
+              if (adjacent || loop_ends) {
+                if (blocks(w[a], w[b], res[j], res[j + 1])) return false;
+              } else if (cells::segments_intersect(w[a], w[b], res[j], res[j + 1])) {
+                return false;
+              }
+            }
+            return true;
+          };
+          while (i < last) {
+            size_t best = 0;
+            if (seg_ok(i, last)) {
+              best = last;
+            } else {
+              for (size_t s = 1; i + s <= last; s *= 2) {
+                if (seg_ok(i, i + s)) best = i + s;
+                else if (s > 1) break;
+              }
+              // Creep forward from the best gallop point while still visible.
+              while (best > 0 && best < last && seg_ok(i, best + 1)) ++best;
+            }
+            if (best == 0)
+              fail_input(file, where_of(k) + ": cannot route the join from tip " + pt_text(ta.p) + " to tip " +
+                                   pt_text(tb.p) + " around the cracks (try --mode rect or extend)");
+            res.push_back(w[best]);
+            i = best;
+          }
+          path = std::move(res);
+          ++st.joins_routed;
+        }
+        for (size_t i = 0; i + 1 < path.size(); ++i) {
+          g.edge(path[i], path[i + 1], Key{kJoin, static_cast<int>(t), -1, -1});
+          idx.add({path[i], path[i + 1]});
+        }
+        lb[k].joins.push_back(std::move(path));
+      }
+    }
+  }
+
+  // Chains: ids from layer 0's keys; the same set in every layer.
+  std::set<Key> keys0;
+  for (const auto& e : lb[0].g.e) keys0.insert(e.key);
+  std::map<Key, int> id;
+  for (const Key& kk : keys0) id.emplace(kk, static_cast<int>(id.size()));
+  Pslg p;
+  for (const auto& [kk, i] : id) {
+    PslgChain c;
+    c.id = i;
+    c.kind = kind_name(kk.kind);
+    if (kk.kind == kCrack || kk.kind == kExtension) c.crack = kk.a;
+    if (kk.kind == kCrack) c.piece = kk.b, c.sub = kk.c;
+    if (kk.kind == kExtension) c.piece = kk.b, c.sub = kk.c;
+    if (kk.kind == kJoin) c.piece = kk.a;
+    if (kk.kind == kDisc && kk.a >= 0) c.crack = kk.a;
+    if (kk.kind == kBorder && kk.a >= 0) c.piece = kk.a;
+    p.chains.push_back(c);
+  }
+  for (size_t k = 0; k < nl; ++k) {
+    const Graph& g = lb[k].g;
+    std::set<Key> ks;
+    for (const auto& e : g.e) ks.insert(e.key);
+    if (ks != keys0) {
+      for (const Key& kk : ks)
+        if (!keys0.count(kk))
+          fail_input(file, where_of(k) + ": " + key_text(kk) + " is not in " + where_of(0) +
+                               " (the layers' topologies differ)");
+      for (const Key& kk : keys0)
+        if (!ks.count(kk))
+          fail_input(file, where_of(k) + ": " + key_text(kk) + " of " + where_of(0) + " is missing here (the layers' topologies differ)");
+    }
+    PslgLayer pl;
+    pl.index = in.layers[k].index;
+    pl.depth = in.layers[k].depth;
+    pl.mip = in.layers[k].mip;
+    pl.vertices = g.v;
+    std::vector<std::array<int, 2>> segs;
+    for (const auto& e : g.e) {
+      pl.edges.push_back({e.a, e.b, id.at(e.key), e.s0, e.s1});
+      segs.push_back({e.a, e.b});
+    }
+    std::string problem = cells::check_strict_pslg(pl.vertices, segs);
+    if (!problem.empty()) fail_input(file, where_of(k) + ": the graph is not planar: " + problem);
+    p.layers.push_back(std::move(pl));
+  }
+  p.has_grid = true;
+  p.grid_w = W;
+  p.grid_h = H;
+  p.impact = to_vec(in.impact);
+  p.depth = in.depth;
+  Json info;
+  info["texture"] = in.texture_name;
+  info["texture_path"] = in.texture_path;
+  info["texture_sha256"] = in.texture_sha256;
+  info["material"] = in.material;
+  info["mode"] = enclose_mode_name(mode);
+  if (in.has_uv) info["impact_uv"] = Json::array({in.impact_uv.x, in.impact_uv.y});
+  else info["impact_uv"] = Json::array({in.impact.i / (W - 1.0), in.impact.j / (H - 1.0)});
+  if (in.crush)
+    info["crush"] = {{"centre", Json::array({in.crush_ci, in.crush_cj})}, {"radius", in.crush_radius}};
+  else
+    info["crush"] = nullptr;
+  p.info = info;
+  if (stats) *stats = st;
+  return p;
+}
+
+}  // namespace crackkit
