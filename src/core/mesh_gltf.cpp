@@ -288,6 +288,11 @@ std::vector<NamedMesh> read_gltf(const std::string& path, const std::string& byt
                          (first.empty() ? "parse failed" : first) + ")");
   }
 
+  // Compressed geometry would come back as empty or zero accessors: refuse.
+  for (const auto& ext : model.extensionsRequired)
+    if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression" || ext == "KHR_mesh_quantization")
+      fail_input(file, "requires extension " + ext + ", which crackkit does not read (decompress it first)");
+
   // The nodes to walk: the default scene's, the first scene's, or every root.
   std::vector<int> roots;
   int scene = model.defaultScene >= 0 ? model.defaultScene : (model.scenes.empty() ? -1 : 0);

@@ -70,7 +70,8 @@ void make_all(const crackkit::Tool& tool, const Items& items, const std::string&
 int main(int argc, char** argv) {
   crackkit::Tool tool("crackdata", "Regenerates crackkit's bundled data deterministically (same program, same bytes).");
   auto& app = tool.app();
-  app.require_subcommand(1, 1);
+  // At most one; "none" is refused in the body, so --print-config works alone.
+  app.require_subcommand(0, 1);
   app.fallthrough();  // -v, -q after the subcommand too
   std::string tex_dir;
   std::vector<std::string> tex_only;
@@ -97,6 +98,8 @@ int main(int argc, char** argv) {
       make_all(tool, crackdata::shapes::meshes(), mesh_dir, mesh_only);
     } else if (list->parsed()) {
       std::cout << "textures:\n" << list_textures() << "meshes:\n" << list_meshes();
+    } else {
+      crackkit::fail_usage("a subcommand is required: textures, meshes or list (see crackdata --help)");
     }
   });
 }

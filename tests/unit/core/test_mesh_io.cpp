@@ -507,6 +507,14 @@ TEST(MeshErrors, GltfErrorTextsArePinned) {
     g.node(-1, {}, {}, {});
     EXPECT_EQ(read_error(g.save("nomesh.glb")), "nomesh.glb: empty mesh: no triangles");
   }
+  {
+    GltfBuilder g;
+    g.node(g.tetra(), {}, {}, {});
+    g.model.extensionsRequired = {"KHR_draco_mesh_compression"};
+    g.model.extensionsUsed = {"KHR_draco_mesh_compression"};
+    EXPECT_EQ(read_error(g.save("draco.gltf")),
+              "draco.gltf: requires extension KHR_draco_mesh_compression, which crackkit does not read (decompress it first)");
+  }
   EXPECT_EQ(read_error(write_text("bad.gltf", "{ not json")).substr(0, 41), "bad.gltf: not a readable gltf file (tinyg");
   EXPECT_EQ(read_error(write_text("bad.glb", "glTF....")).substr(0, 39), "bad.glb: not a readable glb file (tinyg");
 }
