@@ -2,11 +2,14 @@
 // has the shape contract of data/README.md (closed with positive volume, or
 // open and consistently oriented; centred; unit scale; UVs), and survives a
 // round trip through every format the writers produce.
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 #include "crackkit/mesh.hpp"
 
@@ -130,6 +133,40 @@ TEST(MeshBundled, RoundTripEveryWriterFormat) {
       EXPECT_NEAR(surface_area(r), surface_area(m), 1e-5 * surface_area(m));
       EXPECT_EQ(r.has_uvs(), m.has_uvs());
       EXPECT_EQ(r.materials[0].name, m.materials[0].name);
+    }
+  }
+}
+
+// The formats only OpenMesh writes: each bundled mesh, welded, written by
+// OpenMesh as OFF, ASCII and binary PLY and binary STL, reads back through
+// read_mesh with the same triangles, volume and closedness (float precision).
+TEST(MeshBundled, RoundTripThroughOpenMeshFormats) {
+  for (const Expect& e : kMeshes) {
+    Mesh m = read_mesh(data(e.file));
+    OpenMesh::TriMesh_ArrayKernelT<> om;
+    std::map<std::array<double, 3>, OpenMesh::VertexHandle> ids;
+    std::vector<OpenMesh::VertexHandle> vh;
+    for (const Vec3& p : m.positions) {
+      auto [it, fresh] = ids.emplace(std::array<double, 3>{p.x, p.y, p.z}, OpenMesh::VertexHandle());
+      if (fresh) it->second = om.add_vertex(OpenMesh::Vec3f(float(p.x), float(p.y), float(p.z)));
+      vh.push_back(it->second);
+    }
+    for (const auto& t : m.triangles) ASSERT_TRUE(om.add_face(vh[t[0]], vh[t[1]], vh[t[2]]).is_valid()) << e.file;
+    for (std::string ext : {"off", "ply", "binply", "stl"}) {
+      SCOPED_TRACE(std::string(e.file) + " -> " + ext);
+      OpenMesh::IO::Options opt;
+      std::string name = fs::path(e.file).stem().string() + "." + ext;
+      if (ext == "binply") {
+        opt += OpenMesh::IO::Options::Binary;
+        name = fs::path(e.file).stem().string() + "_bin.ply";
+      }
+      if (ext == "stl") opt += OpenMesh::IO::Options::Binary;
+      std::string p = scratch(name).string();
+      ASSERT_TRUE(OpenMesh::IO::write_mesh(om, p, opt));
+      Mesh r = read_mesh(p);
+      EXPECT_EQ(r.triangles.size(), m.triangles.size());
+      EXPECT_EQ(is_closed_manifold(r), e.closed);
+      EXPECT_NEAR(signed_volume(r), signed_volume(m), 1e-5 * std::max(1.0, std::fabs(signed_volume(m))));
     }
   }
 }
