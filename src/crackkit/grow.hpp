@@ -35,6 +35,9 @@ struct Material {
   double meander = 0.15;      // amplitude of the seeded noise added to each step's choice
   double steer = 0.3;         // pull of a crack's general direction against the texture
   double lookahead = 0.5;     // weight of the best second node in the two-node look-ahead
+  double farsight = 0.5;      // weight of the texture a short way ahead along each candidate step
+  double farsight_distance = 0.03;  // how far ahead, in grid widths
+  double repel = 0.3;         // extra score of a step next to another crack (stress shadow)
   double branch_rate = 4.0;   // branch chances per grid width of crack on weak nodes
   double branch_weak = 0.6;   // a node is weak (may spawn branches) when s >= this
   double branch_tie = 0.05;   // a runner-up choice within this score of the best is a near tie

@@ -115,6 +115,12 @@ GrowResult Grower::grow(const StrengthGrid& g, const Material& m, const GrowSetu
     double a = std::atan2(DY[d], DX[d]) - grain;
     aniso[d] = 1.0 + m.grain_anisotropy * std::sin(a) * std::sin(a);
   }
+  int far_off[8][2];
+  const double far_nodes = std::max(2.0, m.farsight_distance * (W - 1));
+  for (int d = 0; d < 8; ++d) {
+    far_off[d][0] = static_cast<int>(std::lround(DX[d] * far_nodes / LEN[d]));
+    far_off[d][1] = static_cast<int>(std::lround(DY[d] * far_nodes / LEN[d]));
+  }
   const float* S = g.s.data();
   auto resist = [&](int node) { return m.floor + (1.0 - m.floor) * (1.0 - S[node]); };
   auto boundary = [&](int i, int j) { return i == 0 || j == 0 || i == W - 1 || j == H - 1; };
@@ -233,11 +239,31 @@ GrowResult Grower::grow(const StrengthGrid& g, const Material& m, const GrowSetu
         ahead = std::min(ahead, resist(q2) * aniso[d2]);
       }
     }
+    // Stress shadow: a free node beside another crack is dearer, so cracks do
+    // not run alongside each other (or a branch back into its parent) but
+    // still meet one head-on.
+    double near = 0;
+    if (!collide && m.repel > 0 && !boundary(q % W, q / W)) {
+      for (int k = 0; k < 8; ++k) {
+        int o = owner_[q + DY[k] * W + DX[k]];
+        if (o >= 0 && o != c) {
+          near = m.repel;
+          break;
+        }
+      }
+    }
+    // Far sight: the texture a short way ahead along the step, so a crack
+    // turns aside before it runs into a strong region rather than inside it.
+    double far = 0;
+    if (m.farsight > 0) {
+      int fi = std::clamp(qi + far_off[qd][0], 0, W - 1), fj = std::clamp(qj + far_off[qd][1], 0, H - 1);
+      far = m.farsight * resist(fj * W + fi);
+    }
     double cosang = (DX[qd] * st.gx + DY[qd] * st.gy) / LEN[qd];
     cand.dir = qd;
     cand.node = q;
     cand.collide = collide;
-    cand.score = here + m.lookahead * ahead + m.steer * (1.0 - cosang) + m.meander * rng.uniform();
+    cand.score = here + near + far + m.lookahead * ahead + m.steer * (1.0 - cosang) + m.meander * rng.uniform();
     return cand;
   };
 

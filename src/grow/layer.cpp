@@ -67,11 +67,16 @@ class Router {
     for (size_t s = 0; s < segs.size(); ++s) {
       int sid = static_cast<int>(s);
       place(segs, sid, false);
+      // A route that would swing round another part of the graph is refused;
+      // a narrower corridor then tries to keep what can be kept.
       std::vector<GridPt> route;
-      if (segs[s].nodes.size() > 2 && shortest(segs[s].nodes, g, corridor, route) && route != segs[s].nodes &&
-          encloses_nothing(segs, sid, route)) {
-        segs[s].nodes = std::move(route);
-        ++moved;
+      for (int r = corridor; r >= 1 && segs[s].nodes.size() > 2; r /= 2) {
+        if (!shortest(segs[s].nodes, g, r, route) || route == segs[s].nodes) break;
+        if (encloses_nothing(segs, sid, route)) {
+          segs[s].nodes = std::move(route);
+          ++moved;
+          break;
+        }
       }
       place(segs, sid, true);
     }
@@ -172,8 +177,11 @@ class Router {
     return true;
   }
 
-  // True when the loop old route + reversed new route winds around no node of
-  // any other segment (the swap does not move any part of the graph across it).
+  // True when the loop old route + reversed new route winds around no node and
+  // no edge midpoint of any other segment: the swap then moves no part of the
+  // graph across the route (not even a one-edge segment between the same two
+  // ends), so the rotation at every node and hence every face stays the same.
+  // Works in doubled coordinates so midpoints are integers too.
   bool encloses_nothing(const std::vector<Segment>& segs, int sid, const std::vector<GridPt>& route) {
     const auto& old = segs[sid].nodes;
     loop_.clear();
@@ -186,24 +194,35 @@ class Router {
       jlo = std::min(jlo, p.j);
       jhi = std::max(jhi, p.j);
     }
-    // Crossings of the loop with the rays +i from each row (half-open in j).
+    // Signed crossings of the loop with the rays +x from every doubled row
+    // (half-open in y): an edge a->b with a.y < b.y crosses rows 2a.y (at its
+    // start) and 2a.y + 1 (at its midpoint).
     events_.clear();
     for (size_t k = 0; k + 1 < loop_.size(); ++k) {
       GridPt a = loop_[k], b = loop_[k + 1];
       if (a.j == b.j) continue;
-      if (a.j < b.j) events_.push_back({a.j, a.i, +1});   // upward in j: crosses row a.j at a
-      else events_.push_back({b.j, b.i, -1});              // downward: crosses row b.j at b
+      int sign = a.j < b.j ? +1 : -1;
+      GridPt lo = a.j < b.j ? a : b;
+      events_.push_back({2 * lo.j, 2 * lo.i, sign});
+      events_.push_back({2 * lo.j + 1, a.i + b.i, sign});
     }
     std::sort(events_.begin(), events_.end());
+    auto winds = [&](int X, int Y) {
+      int wind = 0;
+      for (auto e = std::lower_bound(events_.begin(), events_.end(), Event{Y, X + 1, -2});
+           e != events_.end() && e->row == Y; ++e)
+        wind += e->sign;
+      return wind != 0;
+    };
     const GridPt A = old.front(), B = old.back();
     for (size_t s = 0; s < segs.size(); ++s) {
       if (static_cast<int>(s) == sid) continue;
-      for (GridPt p : segs[s].nodes) {
-        if (p.i < ilo || p.i > ihi || p.j < jlo || p.j > jhi || p == A || p == B) continue;
-        auto lo = std::lower_bound(events_.begin(), events_.end(), Event{p.j, p.i + 1, -2});
-        int wind = 0;
-        for (auto e = lo; e != events_.end() && e->row == p.j; ++e) wind += e->sign;
-        if (wind != 0) return false;
+      const auto& n = segs[s].nodes;
+      for (size_t k = 0; k < n.size(); ++k) {
+        GridPt p = n[k];
+        if (p.i < ilo - 1 || p.i > ihi + 1 || p.j < jlo - 1 || p.j > jhi + 1) continue;
+        if (p != A && p != B && winds(2 * p.i, 2 * p.j)) return false;
+        if (k > 0 && winds(p.i + n[k - 1].i, p.j + n[k - 1].j)) return false;
       }
     }
     return true;

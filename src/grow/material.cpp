@@ -25,6 +25,9 @@ std::vector<Material> builtins() {
     m.meander = 0.12;
     m.steer = 0.25;
     m.lookahead = 0.5;
+    m.farsight = 0.6;
+    m.farsight_distance = 0.03;
+    m.repel = 0.3;
     m.branch_rate = 6.0;
     m.branch_weak = 0.55;
     m.branch_tie = 0.06;
@@ -45,6 +48,9 @@ std::vector<Material> builtins() {
     m.meander = 0.18;
     m.steer = 0.3;
     m.lookahead = 0.5;
+    m.farsight = 0.5;
+    m.farsight_distance = 0.03;
+    m.repel = 0.3;
     m.branch_rate = 3.5;
     m.branch_weak = 0.6;
     m.branch_tie = 0.04;
@@ -66,6 +72,9 @@ std::vector<Material> builtins() {
     m.meander = 0.3;
     m.steer = 0.35;
     m.lookahead = 0.6;
+    m.farsight = 0.4;
+    m.farsight_distance = 0.03;
+    m.repel = 0.3;
     m.branch_rate = 1.2;
     m.branch_weak = 0.7;
     m.branch_tie = 0.02;
@@ -87,6 +96,9 @@ std::vector<Material> builtins() {
     m.meander = 0.1;
     m.steer = 0.12;
     m.lookahead = 0.5;
+    m.farsight = 0.3;
+    m.farsight_distance = 0.03;
+    m.repel = 0.3;
     m.branch_rate = 2.0;
     m.branch_weak = 0.6;
     m.branch_tie = 0.03;
@@ -111,17 +123,20 @@ struct Field {
 };
 
 const Field kFields[] = {
-    {"cost", &Material::cost, 0, 1e6, true},
+    {"cost", &Material::cost, 0, 1000, true},
     {"floor", &Material::floor, 0, 1, false},
     {"meander", &Material::meander, 0, 10, false},
     {"steer", &Material::steer, 0, 10, false},
     {"lookahead", &Material::lookahead, 0, 10, false},
+    {"farsight", &Material::farsight, 0, 10, false},
+    {"farsight_distance", &Material::farsight_distance, 0, 1, false},
+    {"repel", &Material::repel, 0, 10, false},
     {"branch_rate", &Material::branch_rate, 0, 1000, false},
     {"branch_weak", &Material::branch_weak, 0, 1, false},
     {"branch_tie", &Material::branch_tie, 0, 10, false},
     {"branch_tie_rate", &Material::branch_tie_rate, 0, 1000, false},
     {"branch_share", &Material::branch_share, 0, 0.95, true},
-    {"branch_min_force", &Material::branch_min_force, 0, 1e6, false},
+    {"branch_min_force", &Material::branch_min_force, 0, 1000, false},
     {"branch_spacing", &Material::branch_spacing, 0, 10, false},
     {"branch_angle", &Material::branch_angle, 0, 90, true},
     {"grain_angle", &Material::grain_angle, -360, 360, false},

@@ -1,5 +1,6 @@
 // crackgrow: grows a crack pattern over a strength texture (docs/crackgrow.md).
 #include "crackkit/cli.hpp"
+#include "crackkit/error.hpp"
 #include "crackkit/grow.hpp"
 
 int main(int argc, char** argv) {
@@ -8,8 +9,8 @@ int main(int argc, char** argv) {
   auto& app = tool.app();
   crackkit::GrowOptions o;
   std::string grid = "257x257", impact, impact_px;
-  app.add_option("TEXTURE", o.texture, "Strength texture (any image OpenImageIO reads)")->required();
-  app.add_option("-o,--output", o.output, "GROW.json to write ('-' = stdout)")->required();
+  app.add_option("TEXTURE", o.texture, "Strength texture (any image OpenImageIO reads); required");
+  app.add_option("-o,--output", o.output, "GROW.json to write ('-' = stdout); required");
   app.add_option("--grid", grid, "Grid of nodes WxH, 3x3 to 4097x4097")->capture_default_str();
   auto* imp = app.add_option("--impact", impact, "Impact U,V in [0,1]^2 (0,0 = top-left); default 0.5,0.5");
   auto* imppx = app.add_option("--impact-px", impact_px, "Impact X,Y in texture pixels (0,0 = top-left pixel)");
@@ -31,6 +32,9 @@ int main(int argc, char** argv) {
   app.add_flag("--invert", o.invert, "Use 1 - strength (black = weak)");
   app.add_option("--debug-png", o.debug_png, "Also draw the cracks over the texture into this PNG");
   return tool.run(argc, argv, [&] {
+    // Checked here rather than by CLI11 so that --print-config works alone.
+    if (o.texture.empty()) crackkit::fail_usage("TEXTURE is required (see crackgrow --help)");
+    if (o.output.empty()) crackkit::fail_usage("-o/--output is required (see crackgrow --help)");
     crackkit::parse_grid(grid, o.grid_w, o.grid_h);
     if (!impact.empty()) {
       auto v = crackkit::parse_number_list(impact, 2, "--impact");
