@@ -42,6 +42,9 @@ int main(int argc, char** argv) {
   app.add_option("--slab", o.slab, "Resolution N of the generated slab shown without FILE (4 N^2 + 8 N triangles)")
       ->check(CLI::Range(1, 4096))
       ->capture_default_str();
+  app.add_option("--samples", o.samples, "Multisample anti-aliasing samples (0 = off; llvmpipe pays per sample)")
+      ->check(CLI::IsMember({0, 2, 4, 8}))
+      ->capture_default_str();
   app.add_option("--object", o.object, "Index of the FILE shown first (0-based)")->check(CLI::Range(0, 1000))
       ->capture_default_str();
   return tool.run(argc, argv, [&] { crackview::run(o, tool); });

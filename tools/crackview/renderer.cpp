@@ -345,21 +345,21 @@ void Renderer::destroy() {
   prog_ = 0;
 }
 
-bool OffscreenTarget::init(int w, int h, std::string& error) {
+bool OffscreenTarget::init(int w, int h, int samples, std::string& error) {
   w_ = w;
   h_ = h;
   glGenFramebuffers(1, &ms_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo_);
   glGenRenderbuffers(1, &ms_colour_);
   glBindRenderbuffer(GL_RENDERBUFFER, ms_colour_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, w, h);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms_colour_);
   glGenRenderbuffers(1, &ms_depth_);
   glBindRenderbuffer(GL_RENDERBUFFER, ms_depth_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, w, h);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ms_depth_);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    error = "off-screen framebuffer (4x MSAA) is incomplete";
+    error = "off-screen framebuffer (" + std::to_string(samples) + "x MSAA) is incomplete";
     return false;
   }
   glGenFramebuffers(1, &fbo_);

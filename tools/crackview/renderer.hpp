@@ -55,11 +55,11 @@ class Renderer {
   Mat4 view_, proj_;
 };
 
-// Off-screen target for --screenshot: 4x MSAA colour + depth, resolved to a
-// plain framebuffer that glReadPixels reads.
+// Off-screen target for --screenshot: multisampled colour + depth (--samples,
+// 0 = none), resolved to a plain framebuffer that glReadPixels reads.
 class OffscreenTarget {
  public:
-  bool init(int w, int h, std::string& error);
+  bool init(int w, int h, int samples, std::string& error);
   void bind();
   // Resolves and returns RGB rows top-first (flipped from GL's bottom-first).
   std::vector<unsigned char> read_rgb();

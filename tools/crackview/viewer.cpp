@@ -132,7 +132,7 @@ class Viewer {
   // timing
   double last_frame_ = 0, fps_ = 0, frame_ms_ = 0, fps_acc_ = 0;
   int fps_frames_ = 0;
-  double last_crack_ms_ = -1;
+  double last_crack_ms_ = -1, last_fracture_ms_ = -1;
 };
 
 void Viewer::parse_size() {
@@ -190,7 +190,7 @@ void Viewer::open_window() {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  glfwWindowHint(GLFW_SAMPLES, opt_.samples);
   if (headless_) glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
   win_ = glfwCreateWindow(width_, height_, "crackview", nullptr, nullptr);
   if (!win_) fail_input("", "cannot create an OpenGL 3.3 core window: " + g_glfw_error);
@@ -209,7 +209,7 @@ void Viewer::open_window() {
   std::string err;
   if (!renderer_.init(err)) fail_input("", err);
   renderer_ok_ = true;
-  if (headless_ && !offscreen_.init(width_, height_, err)) fail_input("", err);
+  if (headless_ && !offscreen_.init(width_, height_, opt_.samples, err)) fail_input("", err);
   glfwSetWindowUserPointer(win_, this);
   glfwSetMouseButtonCallback(win_, on_mouse_button);
   glfwSetCursorPosCallback(win_, on_cursor);
@@ -373,6 +373,7 @@ void Viewer::do_crack() {
   animating_ = true;
   paused_ = false;
   last_crack_ms_ = (now_s() - t0) * 1000.0;
+  last_fracture_ms_ = r.stats.seconds_total * 1000.0;
   report(std::to_string(r.pieces.size()) + " pieces (fracture " + std::to_string(int(r.stats.seconds_total * 1000)) +
              " ms)",
          false);
@@ -688,6 +689,14 @@ void Viewer::run() {
         if (!headless_) glfwSwapBuffers(win_), glfwPollEvents();
       }
     };
+    // One warm-up frame (shader compilation, first uploads) that the FPS
+    // counter and the timings leave out.
+    one_frame(true);
+    glFinish();
+    last_frame_ = 0;
+    fps_ = 0;
+    fps_acc_ = 0;
+    fps_frames_ = 0;
     if (!opt_.bench) {
       for (int k = 0; k < n; ++k) one_frame(true);
       glFinish();
@@ -704,8 +713,11 @@ void Viewer::run() {
         glFinish();
         crack_to_first_ms = (now_s() - t0) * 1000.0;
         timed(animated_frames, true);
-        std::printf("pieces %zu\n", pieces_ ? pieces_->parts.size() : size_t(0));
-        std::printf("crack_to_first_frame_ms %.3f\n", crack_to_first_ms);
+        std::printf("pieces %zu triangles %zu\n", pieces_ ? pieces_->parts.size() : size_t(0),
+                    pieces_ ? pieces_->triangle_count() : size_t(0));
+        std::printf("crack_to_first_frame_ms %.3f (fracture %.3f, pieces to GPU + bodies %.3f, first frame %.3f)\n",
+                    crack_to_first_ms, last_fracture_ms_, last_crack_ms_ - last_fracture_ms_,
+                    crack_to_first_ms - last_crack_ms_);
         std::printf("animated_frame_ms mean %.3f median %.3f frames %zu\n", animated_frames.mean(),
                     animated_frames.median(), animated_frames.ms.size());
         std::printf("animated_over_static %.3f\n", animated_frames.median() / std::max(static_frames.median(), 1e-9));
