@@ -1,6 +1,7 @@
 // crackdiff: compares two files of the same crackkit format within a tolerance
 // (docs/crackdiff.md). Exit 0 same, 1 different, 2 usage error or a file that
 // cannot be read or is not of the other's format.
+#include <cmath>
 #include <iostream>
 
 #include "crackkit/cli.hpp"
@@ -32,6 +33,8 @@ int main(int argc, char** argv) {
   int tool_rc = tool.run(argc, argv, [&] {
     opt.follow = !no_follow;
     for (const auto& k : ignore) opt.ignore.push_back(k);
+    if (!std::isfinite(opt.tol)) crackkit::fail_usage("--tol: must be a finite number in [0, 1]");
+    if (a == "-" && b == "-") crackkit::fail_usage("only one of A and B can be '-' (stdin)");
     crackkit::DiffReport r;
     try {
       r = crackkit::diff_files(a, b, opt);
