@@ -18,6 +18,7 @@
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/box_intersection_d.h>
+#include <CGAL/intersections.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 
 #include <algorithm>
@@ -204,29 +205,124 @@ std::vector<SplitPart> split_by_volumes(const GeoMesh& target, bool target_close
   caps = caps && target_closed;
   auto t0 = Clock::now();
 
-  // One Box_intersection_d pass: which target triangles meet which volume's box.
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, uint32_t>;
+  // Which target triangles can touch which volume's surface: one
+  // Box_intersection_d pass of target triangles against every volume triangle
+  // (boxes grown by eps), then a conservative separating-plane test on each
+  // pair (either triangle strictly on one side of the other's plane). Only the
+  // touched triangles take part in a volume's corefinement; every untouched
+  // triangle lies wholly inside one volume or outside all of them.
+  Box3 tbox = box_of(target);
+  double size = 0;
+  for (int k = 0; k < 3; ++k) size = std::max(size, tbox.hi[k] - tbox.lo[k]);
+  const double eps = 1e-9 * std::max(size, 1e-300);
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, uint64_t>;
   std::vector<Box> tboxes, vboxes;
   tboxes.reserve(target.tris.size());
-  for (uint32_t t = 0; t < target.tris.size(); ++t) {
+  auto tri_box = [&](const GeoMesh& g, uint32_t t, uint64_t info) {
     double lo[3], hi[3];
+    const auto& tr = g.tris[t];
     for (int k = 0; k < 3; ++k) {
-      const auto& tr = target.tris[t];
-      double a = target.points[tr[0]][k], b = target.points[tr[1]][k], c = target.points[tr[2]][k];
-      lo[k] = std::min({a, b, c});
-      hi[k] = std::max({a, b, c});
+      double x = g.points[tr[0]][k], y = g.points[tr[1]][k], z = g.points[tr[2]][k];
+      lo[k] = std::min({x, y, z}) - eps;
+      hi[k] = std::max({x, y, z}) + eps;
     }
-    tboxes.emplace_back(lo, hi, t);
-  }
-  for (uint32_t v = 0; v < volumes.size(); ++v) {
-    Box3 b = box_of(volumes[v].mesh);
-    vboxes.emplace_back(b.lo, b.hi, v);
-  }
-  Box3 tbox = box_of(target);
+    return Box(lo, hi, info);
+  };
+  for (uint32_t t = 0; t < target.tris.size(); ++t) tboxes.push_back(tri_box(target, t, t));
+  for (uint32_t v = 0; v < volumes.size(); ++v)
+    for (uint32_t f = 0; f < volumes[v].mesh.tris.size(); ++f)
+      vboxes.push_back(tri_box(volumes[v].mesh, f, (static_cast<uint64_t>(v) << 32) | f));
+  auto separated = [&](const Vec3* a, const Vec3* b) {  // b's corners strictly on one side of a's plane
+    Vec3 n = cross(a[1] - a[0], a[2] - a[0]);
+    double tol = eps * length(n);
+    int pos = 0, neg = 0;
+    for (int k = 0; k < 3; ++k) {
+      double d = dot(n, b[k] - a[0]);
+      pos += d > tol;
+      neg += d < -tol;
+    }
+    return pos == 3 || neg == 3;
+  };
   std::vector<std::vector<uint32_t>> patch(volumes.size());
-  CGAL::box_intersection_d(tboxes.begin(), tboxes.end(), vboxes.begin(), vboxes.end(),
-                           [&](const Box& t, const Box& v) { patch[v.info()].push_back(t.info()); });
-  for (auto& p : patch) std::sort(p.begin(), p.end());  // deterministic order, independent of the box algorithm
+  std::vector<char> touched(target.tris.size(), 0);
+  CGAL::box_intersection_d(tboxes.begin(), tboxes.end(), vboxes.begin(), vboxes.end(), [&](const Box& tb, const Box& vb) {
+    uint32_t t = static_cast<uint32_t>(tb.info()), v = static_cast<uint32_t>(vb.info() >> 32),
+             f = static_cast<uint32_t>(vb.info() & 0xffffffffu);
+    const GeoMesh& vm = volumes[v].mesh;
+    Vec3 A[3] = {target.points[target.tris[t][0]], target.points[target.tris[t][1]], target.points[target.tris[t][2]]};
+    Vec3 B[3] = {vm.points[vm.tris[f][0]], vm.points[vm.tris[f][1]], vm.points[vm.tris[f][2]]};
+    if (separated(A, B) || separated(B, A)) return;
+    // The plane tests alone are not a full separation (a triangle may straddle
+    // a wall's plane beyond the wall's edges); the exact test decides, so that a
+    // triangle marked for a volume really meets its surface and a triangle not
+    // marked lies wholly inside or outside it.
+    auto p3 = [](const Vec3& q) { return P3(q.x, q.y, q.z); };
+    if (!CGAL::do_intersect(K::Triangle_3(p3(A[0]), p3(A[1]), p3(A[2])), K::Triangle_3(p3(B[0]), p3(B[1]), p3(B[2]))))
+      return;
+    patch[v].push_back(t);
+    touched[t] = 1;
+  });
+  for (auto& p : patch) {  // deterministic order, independent of the box algorithm
+    std::sort(p.begin(), p.end());
+    p.erase(std::unique(p.begin(), p.end()), p.end());
+  }
+  // Untouched triangles: components through shared vertices (two untouched
+  // triangles sharing a vertex lie on the same side of every wall there),
+  // each classified by one point-in-volume test.
+  std::vector<uint32_t> parent(target.tris.size());
+  for (uint32_t t = 0; t < parent.size(); ++t) parent[t] = t;
+  auto find = [&](uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  {
+    std::vector<uint32_t> at_vertex(target.points.size(), UINT32_MAX);
+    for (uint32_t t = 0; t < target.tris.size(); ++t) {
+      if (touched[t]) continue;
+      for (uint32_t v : target.tris[t]) {
+        if (at_vertex[v] == UINT32_MAX) {
+          at_vertex[v] = t;
+        } else {
+          uint32_t x = find(at_vertex[v]), y = find(t);
+          if (x != y) parent[std::max(x, y)] = std::min(x, y);
+        }
+      }
+    }
+  }
+  std::vector<int> label(target.tris.size(), -1);  // per component root: the volume it lies in (-1: none)
+  {
+    std::vector<std::unique_ptr<SM>> vsm(volumes.size());
+    std::vector<std::unique_ptr<CGAL::Side_of_triangle_mesh<SM, K>>> vside(volumes.size());
+    std::vector<Box3> vbox(volumes.size());
+    for (uint32_t v = 0; v < volumes.size(); ++v) vbox[v] = box_of(volumes[v].mesh);
+    for (uint32_t t = 0; t < target.tris.size(); ++t) {
+      if (touched[t] || find(t) != t) continue;
+      const auto& tr = target.tris[t];
+      Vec3 c = (target.points[tr[0]] + target.points[tr[1]] + target.points[tr[2]]) / 3;
+      for (uint32_t v = 0; v < volumes.size(); ++v) {
+        if (!volumes[v].keep_inside) continue;
+        bool in_box = true;
+        for (int k = 0; k < 3; ++k) in_box = in_box && c[k] >= vbox[v].lo[k] && c[k] <= vbox[v].hi[k];
+        if (!in_box) continue;
+        if (!vside[v]) {
+          vsm[v] = std::make_unique<SM>();
+          build_mesh(volumes[v].mesh, nullptr, true, *vsm[v], "crack volume " + std::to_string(v));
+          vside[v] = std::make_unique<CGAL::Side_of_triangle_mesh<SM, K>>(*vsm[v]);
+        }
+        if ((*vside[v])(P3(c.x, c.y, c.z)) == CGAL::ON_BOUNDED_SIDE) {
+          label[t] = static_cast<int>(v);
+          break;
+        }
+      }
+    }
+  }
+  // Untouched triangles by the volume they lie in (last list: in none).
+  std::vector<std::vector<uint32_t>> by_label(volumes.size() + 1);
+  for (uint32_t t = 0; t < target.tris.size(); ++t)
+    if (!touched[t]) {
+      int l = label[find(t)];
+      by_label[l < 0 ? volumes.size() : static_cast<size_t>(l)].push_back(t);
+    }
   T.select += secs(t0);
 
   // The whole target as a Surface_mesh, only when caps need point-in-target tests.
@@ -319,14 +415,12 @@ std::vector<SplitPart> split_by_volumes(const GeoMesh& target, bool target_close
       part.mesh.tris.push_back(flip ? std::array<uint32_t, 3>{a, c, b} : std::array<uint32_t, 3>{a, b, c});
       part.src.push_back(src);
     };
-    if (!vol.keep_inside) {
-      // The rest: every target triangle the volume's box misses, as it is.
-      std::vector<char> in_patch(target.tris.size(), 0);
-      for (uint32_t t : patch[vi]) in_patch[t] = 1;
-      part.mesh.points.reserve(target.points.size());
-      part.mesh.tris.reserve(target.tris.size());
-      for (uint32_t t = 0; t < target.tris.size(); ++t) {
-        if (in_patch[t]) continue;
+    // Untouched triangles in this volume (or, for the hull, outside every volume), as they are.
+    {
+      const auto& mine = by_label[vol.keep_inside ? vi : volumes.size()];
+      part.mesh.tris.reserve(mine.size());
+      part.src.reserve(mine.size());
+      for (uint32_t t : mine) {
         const auto& tr = target.tris[t];
         part.mesh.tris.push_back({w.vertex(target.points[tr[0]]), w.vertex(target.points[tr[1]]),
                                   w.vertex(target.points[tr[2]])});
