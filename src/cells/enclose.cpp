@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 #include <unordered_map>
 
@@ -430,8 +431,13 @@ std::vector<Vec2> offset_walk(const std::vector<Vec2>& nodes) {
 
 struct LayerBuild {
   Graph g;
-  std::vector<Vec2> tips;                // clockwise: in join order
-  std::vector<std::vector<Vec2>> joins;  // clockwise: each join's points, tip to tip
+  // clockwise:
+  cells::PlanarMap m;                    // the arrangement of the cracks alone
+  Contour contour;                       // its outer boundary
+  std::vector<Vec2> tips;                // in join order
+  std::vector<Tip> tip_edges;            // each tip with its edge's direction
+  std::unique_ptr<SegIndex> idx;         // cracks and joins placed so far
+  std::vector<std::vector<Vec2>> joins;  // each join's points, tip to tip
 };
 
 }  // namespace
@@ -606,104 +612,112 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
         g.edge(a, b, Key{kBorder, it == code.end() ? -1 : it->second, -1, -1});
       }
     } else {
-      // Clockwise: join consecutive tips of the outer contour.
-      cells::PlanarMap m;
-      Contour c = outer_contour(g, file, where_of(k), to_vec(in.impact), m);
-      lb[k].tips = c.tips;
+      // Clockwise: the outer contour and its tips; joined below, over all layers at once.
+      LayerBuild& b = lb[k];
+      b.contour = outer_contour(g, file, where_of(k), to_vec(in.impact), b.m);
+      b.tips = b.contour.tips;
       if (k > 0) {
-        bool same = lb[k].tips.size() == lb[0].tips.size();
-        for (size_t t = 0; same && t < lb[k].tips.size(); ++t)
-          same = lb[k].tips[t].x == lb[0].tips[t].x && lb[k].tips[t].y == lb[0].tips[t].y;
+        bool same = b.tips.size() == lb[0].tips.size();
+        for (size_t t = 0; same && t < b.tips.size(); ++t)
+          same = b.tips[t].x == lb[0].tips[t].x && b.tips[t].y == lb[0].tips[t].y;
         if (!same)
           fail_input(file, where_of(k) + ": its crack tips lie in another order around the pattern than in " +
                                where_of(0) + " (the layers' topologies differ)");
       }
-      const size_t nt = c.tips.size();
-      std::vector<Tip> tips(nt);
-      for (size_t t = 0; t < nt; ++t) {
-        const auto& h = m.half[c.halfs[c.tip_pos[t]]];  // arrives at the tip
-        tips[t] = {m.points[h.to], m.points[h.from] - m.points[h.to]};
+      for (size_t t = 0; t < b.tips.size(); ++t) {
+        const auto& h = b.m.half[b.contour.halfs[b.contour.tip_pos[t]]];  // arrives at the tip
+        b.tip_edges.push_back({b.m.points[h.to], b.m.points[h.from] - b.m.points[h.to]});
       }
       double x0 = 0, y0 = 0, x1 = W - 1.0, y1 = H - 1.0;
-      for (const Vec2& p : g.v) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-      SegIndex idx(x0, y0, x1, y1);
-      for (const auto& e : g.e) idx.add({g.v[e.a], g.v[e.b]});
-      st.tips = static_cast<int>(nt);
-      for (size_t t = 0; t < nt; ++t) {
-        const Tip& ta = tips[t];
-        const Tip& tb = tips[(t + 1) % nt];
-        // Checks a whole candidate path against the cracks, the joins so far and itself.
-        auto path_ok = [&](const std::vector<Vec2>& pth) {
-          if (pth.size() < 2) return false;
-          if (!tip_side_ok(ta, pth[1] - pth[0], true)) return false;
-          if (!tip_side_ok(tb, pth[pth.size() - 2] - pth.back(), false)) return false;
-          for (size_t i = 0; i + 1 < pth.size(); ++i) {
-            if (idx.hits(pth[i], pth[i + 1])) return false;
-            for (size_t j = 0; j + 1 < i; ++j) {
-              bool loop_ends = nt == 1 && j == 0 && i + 2 == pth.size();
-              if (loop_ends ? blocks(pth[i], pth[i + 1], pth[j], pth[j + 1])
-                            : cells::segments_intersect(pth[i], pth[i + 1], pth[j], pth[j + 1]))
-                return false;
-            }
-            if (i > 0 && blocks(pth[i], pth[i + 1], pth[i - 1], pth[i])) return false;
-          }
-          return true;
-        };
-        std::vector<Vec2> path;
-        // 1. Layer 0's join, if it is valid here too (shared geometry: vertical walls).
-        if (k > 0 && path_ok(lb[0].joins[t])) {
-          path = lb[0].joins[t];
-          ++st.joins_shared;
-        } else if (nt > 1 && path_ok({ta.p, tb.p})) {
-          path = {ta.p, tb.p};
-          ++st.joins_straight;
-        } else {
-          // 2. The offset walk along the contour's outer side, pulled taut.
-          std::vector<Vec2> w = offset_walk(sub_walk(c, m, t));
-          const size_t last = w.size() - 1;
-          std::vector<Vec2> res{w[0]};
-          size_t i = 0;
-          auto seg_ok = [&](size_t a, size_t b) {
-            if (a == 0 && !tip_side_ok(ta, w[b] - w[0], true)) return false;
-            if (b == last && !tip_side_ok(tb, w[a] - w[last], false)) return false;
-            if (idx.hits(w[a], w[b])) return false;
-            for (size_t j = 0; j + 1 < res.size(); ++j) {
-              bool adjacent = j + 2 == res.size();
-              bool loop_ends = nt == 1 && j == 0 && b == last;
-              if (adjacent || loop_ends) {
-                if (blocks(w[a], w[b], res[j], res[j + 1])) return false;
-              } else if (cells::segments_intersect(w[a], w[b], res[j], res[j + 1])) {
-                return false;
-              }
-            }
-            return true;
-          };
-          while (i < last) {
-            size_t best = 0;
-            if (seg_ok(i, last)) {
-              best = last;
-            } else {
-              for (size_t s = 1; i + s <= last; s *= 2) {
-                if (seg_ok(i, i + s)) best = i + s;
-                else if (s > 1) break;
-              }
-              // Creep forward from the best gallop point while still visible.
-              while (best > 0 && best < last && seg_ok(i, best + 1)) ++best;
-            }
-            if (best == 0)
-              fail_input(file, where_of(k) + ": cannot route the join from tip " + pt_text(ta.p) + " to tip " +
-                                   pt_text(tb.p) + " around the cracks (try --mode rect or extend)");
-            res.push_back(w[best]);
-            i = best;
-          }
-          path = std::move(res);
-          ++st.joins_routed;
+      for (const Vec2& q : g.v) x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+      b.idx = std::make_unique<SegIndex>(x0, y0, x1, y1);
+      for (const auto& e : g.e) b.idx->add({g.v[e.a], g.v[e.b]});
+    }
+  }
+
+  if (mode == EncloseMode::Clockwise) {
+    const size_t nt = lb[0].tips.size();
+    st.tips = static_cast<int>(nt);
+    std::vector<size_t> all(nl);
+    for (size_t k = 0; k < nl; ++k) all[k] = k;
+    for (size_t t = 0; t < nt; ++t) {
+      // Is one segment of a join (points a -> b, `first`/`last` at the tips)
+      // clear in every layer of `ls`, given the path so far?
+      auto seg_ok = [&](const std::vector<size_t>& ls, Vec2 a, Vec2 b, bool first, bool last,
+                        const std::vector<Vec2>& sofar) {
+        for (size_t k : ls) {
+          const Tip& ta = lb[k].tip_edges[t];
+          const Tip& tb = lb[k].tip_edges[(t + 1) % nt];
+          if (first && !tip_side_ok(ta, b - a, true)) return false;
+          if (last && !tip_side_ok(tb, a - b, false)) return false;
+          if (lb[k].idx->hits(a, b)) return false;
         }
+        for (size_t j = 0; j + 1 < sofar.size(); ++j) {
+          bool adjacent = j + 2 == sofar.size();
+          bool loop_ends = nt == 1 && j == 0 && last;
+          if (adjacent || loop_ends) {
+            if (blocks(a, b, sofar[j], sofar[j + 1])) return false;
+          } else if (cells::segments_intersect(a, b, sofar[j], sofar[j + 1])) {
+            return false;
+          }
+        }
+        return true;
+      };
+      // The offset walk along layer kw's contour, pulled taut against the layers ls.
+      auto route = [&](size_t kw, const std::vector<size_t>& ls, std::vector<Vec2>& res) {
+        std::vector<Vec2> w = offset_walk(sub_walk(lb[kw].contour, lb[kw].m, t));
+        const size_t last = w.size() - 1;
+        res.assign(1, w[0]);
+        size_t i = 0;
+        auto ok = [&](size_t a, size_t b) { return seg_ok(ls, w[a], w[b], a == 0, b == last, res); };
+        while (i < last) {
+          size_t best = 0;
+          if (ok(i, last)) {
+            best = last;
+          } else {
+            for (size_t s = 1; i + s <= last; s *= 2) {
+              if (ok(i, i + s)) best = i + s;
+              else if (s > 1) break;
+            }
+            while (best > 0 && best < last && ok(i, best + 1)) ++best;  // creep on while visible
+          }
+          if (best == 0) return false;
+          res.push_back(w[best]);
+          i = best;
+        }
+        return true;
+      };
+      const Vec2 pa = lb[0].tips[t], pb = lb[0].tips[(t + 1) % nt];
+      std::vector<std::vector<Vec2>> paths(nl);
+      std::vector<Vec2> shared;
+      bool straight = nt > 1 && seg_ok(all, pa, pb, true, true, {pa});
+      if (straight || route(0, all, shared)) {
+        // One join for every layer: the enclosure's outer wall is vertical here.
+        if (straight) shared = {pa, pb};
+        for (size_t k = 0; k < nl; ++k) paths[k] = shared;
+        ++st.joins_shared;
+        ++(straight ? st.joins_straight : st.joins_routed);
+      } else {
+        bool any_routed = false;
+        for (size_t k = 0; k < nl; ++k) {
+          if (nt > 1 && seg_ok({k}, pa, pb, true, true, {pa})) {
+            paths[k] = {pa, pb};
+          } else if (route(k, {k}, paths[k])) {
+            any_routed = true;
+          } else {
+            fail_input(file, where_of(k) + ": cannot route the join from tip " + pt_text(pa) + " to tip " +
+                                 pt_text(pb) + " around the cracks (try --mode rect or extend)");
+          }
+        }
+        ++(any_routed ? st.joins_routed : st.joins_straight);
+      }
+      for (size_t k = 0; k < nl; ++k) {
+        const auto& path = paths[k];
         for (size_t i = 0; i + 1 < path.size(); ++i) {
-          g.edge(path[i], path[i + 1], Key{kJoin, static_cast<int>(t), -1, -1});
-          idx.add({path[i], path[i + 1]});
+          lb[k].g.edge(path[i], path[i + 1], Key{kJoin, static_cast<int>(t), -1, -1});
+          lb[k].idx->add({path[i], path[i + 1]});
         }
-        lb[k].joins.push_back(std::move(path));
+        lb[k].joins.push_back(path);
       }
     }
   }

@@ -123,8 +123,10 @@ Pslg pslg_from_json(const Json& j, const std::string& file) {
       ed.a = static_cast<int>(a);
       ed.b = static_cast<int>(b);
       if (L.vertices[a].x == L.vertices[b].x && L.vertices[a].y == L.vertices[b].y)
-        fail_input(file, we + ": zero-length edge (both ends at vertex " +
-                             (a == b ? std::to_string(a) : std::to_string(a) + " and " + std::to_string(b)) + ")");
+        fail_input(file, we + ": zero-length edge (" +
+                             (a == b ? "from vertex " + std::to_string(a) + " to itself"
+                                     : "vertices " + std::to_string(a) + " and " + std::to_string(b) + " are at the same point") +
+                             ")");
       if (e.size() >= 3) {
         ed.chain = static_cast<int>(as_int(e[2], file, we + "[2]"));
         if (!chain_at.count(ed.chain))

@@ -61,7 +61,7 @@ struct EncloseStats {
   int tips = 0;            // crack tips joined (clockwise) or extended (extend)
   int joins_straight = 0;  // joins that are one straight segment
   int joins_routed = 0;    // joins routed around cracks (report figure 4.4's flaw, avoided)
-  int joins_shared = 0;    // joins with the same geometry in every layer
+  int joins_shared = 0;    // joins with the same geometry in every layer (of straight + routed)
   int merged_steps = 0;    // grid steps merged into longer collinear segments
 };
 

@@ -1,9 +1,18 @@
-// crackmesh: not built yet. Its issue brings the real stage; until then it refuses
-// to run (exit 2) instead of pretending to work.
+// crackmesh: cells lofted into closed crack volumes, and the crack library (docs/crackmesh.md).
 #include "crackkit/cli.hpp"
-#include "crackkit/error.hpp"
+#include "crackkit/crackmesh.hpp"
 
 int main(int argc, char** argv) {
-  crackkit::Tool tool("crackmesh", "crackmesh (stage not implemented yet: running it exits 2)");
-  return tool.run(argc, argv, [] { crackkit::fail_usage("this stage is not implemented yet"); });
+  crackkit::Tool tool("crackmesh",
+                      "Lofts every cell of CELLS.json through its layers into one closed volume and writes the "
+                      "pattern OBJ (one 'o volume_<id>' each) and PATTERN.json; with --library, gathers "
+                      "PATTERN.json files into library.json.");
+  auto& app = tool.app();
+  crackkit::MeshOptions o;
+  app.add_option("INPUT", o.inputs, "CELLS.json; with --library: PATTERN.json files")->required();
+  app.add_option("-o,--output", o.output, "PATTERN.obj to write (with --library: library.json)")->required();
+  app.add_option("--json", o.json, "PATTERN.json side file (default: the OBJ's name with .json)");
+  app.add_flag("--library", o.library, "Write library.json (crackkit.library) over the PATTERN.json files given");
+  app.add_option("--debug-png", o.debug_png, "Also draw an exploded view of the volumes into this PNG");
+  return tool.run(argc, argv, [&] { crackkit::run_crackmesh(o); });
 }

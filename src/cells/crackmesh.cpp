@@ -1,0 +1,438 @@
+// crackmesh: cells lofted into closed crack volumes (DESIGN.md §5: "a volume
+// is the loft of one cell through the layers, its walls are triangle strips
+// between corresponding edges (resampled by arc length), and its two ends are
+// the cell triangulated by constrained Delaunay").
+//
+// Why walls are built per chain, not per volume: the report's figure 6.13
+// error came from a gap between neighbouring volumes. A chain's wall is
+// computed once and used by the volume on each side (opposite orientation),
+// so neighbours share every wall vertex and triangle exactly and the volumes
+// tile the slab with no gap and no overlap.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+#include "crackkit/cells.hpp"
+#include "crackkit/crackmesh.hpp"
+#include "crackkit/error.hpp"
+#include "crackkit/files.hpp"
+#include "crackkit/image.hpp"
+#include "crackkit/pattern.hpp"
+
+namespace fs = std::filesystem;
+
+namespace crackkit {
+
+Vec2 to_pattern_xy(const CellsDoc& d, Vec2 g) {
+  const double s = d.has_grid ? 1.0 / (d.grid_w - 1) : 1.0;
+  return {(g.x - d.impact.x) * s, -(g.y - d.impact.y) * s};
+}
+
+namespace {
+
+// Normalised arc-length parameter of each point of a polyline.
+std::vector<double> arc_params(const std::vector<Vec2>& pts) {
+  std::vector<double> t(pts.size(), 0.0);
+  for (size_t i = 1; i < pts.size(); ++i) t[i] = t[i - 1] + length(pts[i] - pts[i - 1]);
+  const double total = t.back();
+  for (double& x : t) x /= total;
+  t.back() = 1.0;
+  return t;
+}
+
+// The polyline at parameter u (its own vertices exactly where they are).
+Vec2 at_param(const std::vector<Vec2>& pts, const std::vector<double>& t, double u) {
+  size_t i = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), u) - t.begin());
+  if (i == 0) return pts.front();
+  if (i >= t.size()) return pts.back();
+  const double f = (u - t[i - 1]) / (t[i] - t[i - 1]);
+  return pts[i - 1] + (pts[i] - pts[i - 1]) * f;
+}
+
+}  // namespace
+
+LoftedPattern loft_cells(const CellsDoc& d, const std::string& file) {
+  LoftedPattern out;
+  out.scale = d.has_grid ? 1.0 / (d.grid_w - 1) : 1.0;
+  const size_t nl = d.layers.size();
+  // Levels: every layer at its depth; the surface and the slab's bottom get a
+  // straight copy of the first/last layer when no layer lies there.
+  struct Level {
+    size_t layer;
+    double z;
+  };
+  std::vector<Level> levels;
+  if (d.layers.front().depth > 0) levels.push_back({0, 0.0});
+  for (size_t k = 0; k < nl; ++k) levels.push_back({k, -d.layers[k].depth});
+  if (d.depth > d.layers.back().depth * (1 + 1e-12)) levels.push_back({nl - 1, -d.depth});
+  const size_t nv = levels.size();
+  if (nv < 2) fail_input(file, "the slab has no thickness (depth 0)");
+  for (const Level& l : levels) out.level_z.push_back(l.z);
+
+  // Samples of every chain at every level: parameters merged over the layers.
+  const size_t nc = d.chains.size();
+  std::vector<std::vector<std::vector<uint32_t>>> sample_id(nc, std::vector<std::vector<uint32_t>>(nv));
+  std::map<std::tuple<size_t, double, double>, uint32_t> node_vertex;  // (level, grid x, y) -> vertex
+  auto add_vertex = [&](Vec2 g, double z) {
+    Vec2 q = to_pattern_xy(d, g);
+    out.vertices.push_back({q.x, q.y, z});
+    return static_cast<uint32_t>(out.vertices.size() - 1);
+  };
+  std::vector<std::vector<double>> reps(nc);
+  for (size_t c = 0; c < nc; ++c) {
+    std::vector<std::vector<double>> own(nl);
+    std::vector<double> all;
+    for (size_t k = 0; k < nl; ++k) {
+      own[k] = arc_params(d.layers[k].chain_points[c]);
+      all.insert(all.end(), own[k].begin(), own[k].end());
+    }
+    std::sort(all.begin(), all.end());
+    std::vector<double>& R = reps[c];
+    for (double u : all)
+      if (R.empty() || u - R.back() > 1e-12) R.push_back(u);
+    R.back() = 1.0;
+    // Per layer: the point for each representative parameter.
+    std::vector<std::vector<Vec2>> pts(nl, std::vector<Vec2>(R.size()));
+    for (size_t k = 0; k < nl; ++k) {
+      const auto& P = d.layers[k].chain_points[c];
+      std::vector<char> exact(R.size(), 0);
+      for (size_t i = 0; i < own[k].size(); ++i) {
+        size_t r = static_cast<size_t>(std::lower_bound(R.begin(), R.end(), own[k][i] - 1e-12) - R.begin());
+        if (r >= R.size()) r = R.size() - 1;
+        pts[k][r] = P[i];
+        exact[r] = 1;
+      }
+      for (size_t r = 0; r < R.size(); ++r)
+        if (!exact[r]) pts[k][r] = at_param(P, own[k], R[r]);
+    }
+    for (size_t l = 0; l < nv; ++l) {
+      const size_t k = levels[l].layer;
+      auto& ids = sample_id[c][l];
+      for (size_t r = 0; r < R.size(); ++r) {
+        const Vec2 g = pts[k][r];
+        if (r == 0 || r + 1 == R.size()) {
+          auto key = std::make_tuple(l, g.x, g.y);
+          auto it = node_vertex.find(key);
+          if (it == node_vertex.end()) it = node_vertex.emplace(key, add_vertex(g, levels[l].z)).first;
+          ids.push_back(it->second);
+        } else {
+          ids.push_back(add_vertex(g, levels[l].z));
+        }
+      }
+    }
+  }
+  // Walls, once per chain and level pair, oriented for the cell on the
+  // chain's left in grid space (= its right in pattern space, y flipped).
+  std::vector<std::vector<std::array<uint32_t, 3>>> wall(nc);
+  for (size_t c = 0; c < nc; ++c) {
+    for (size_t l = 0; l + 1 < nv; ++l) {
+      const auto& A = sample_id[c][l];
+      const auto& B = sample_id[c][l + 1];
+      for (size_t i = 0; i + 1 < A.size(); ++i) {
+        const uint32_t a0 = A[i], a1 = A[i + 1], b0 = B[i], b1 = B[i + 1];
+        double d1 = length(out.vertices[a1] - out.vertices[b0]);
+        double d2 = length(out.vertices[a0] - out.vertices[b1]);
+        if (d1 < d2) {
+          wall[c].push_back({a0, a1, b0});
+          wall[c].push_back({a1, b1, b0});
+        } else {
+          wall[c].push_back({a0, a1, b1});
+          wall[c].push_back({a0, b1, b0});
+        }
+      }
+    }
+  }
+  // Volumes.
+  for (const Cell& cell : d.cells) {
+    LoftedPattern::Volume v;
+    v.id = cell.id;
+    v.first = out.triangles.size();
+    v.neighbours = cell.neighbours;
+    v.outside = cell.outside;
+    std::vector<const CellRing*> rings{&cell.outer};
+    for (const CellRing& h : cell.holes) rings.push_back(&h);
+    for (const CellRing* r : rings)
+      for (const ChainSide& s : r->sides)
+        for (const auto& t : wall[s.chain]) {
+          if (s.dir > 0) out.triangles.push_back(t);
+          else out.triangles.push_back({t[0], t[2], t[1]});
+        }
+    out.wall_triangles += out.triangles.size() - v.first;
+    for (size_t l : {size_t{0}, nv - 1}) {
+      std::vector<std::vector<Vec2>> loops;
+      std::vector<std::vector<int>> ids;
+      for (const CellRing* r : rings) {
+        std::vector<Vec2> lp;
+        std::vector<int> li;
+        for (const ChainSide& s : r->sides) {
+          const auto& S = sample_id[s.chain][l];
+          const size_t n = S.size();
+          for (size_t i = 0; i + 1 < n; ++i) {
+            uint32_t id = s.dir > 0 ? S[i] : S[n - 1 - i];
+            li.push_back(static_cast<int>(id));
+            lp.push_back({out.vertices[id].x, out.vertices[id].y});
+          }
+        }
+        loops.push_back(std::move(lp));
+        ids.push_back(std::move(li));
+      }
+      std::vector<std::array<int, 3>> tris;
+      try {
+        tris = cells::triangulate_polygon(loops, ids);
+      } catch (const std::runtime_error& e) {
+        fail_input(file, "cell " + std::to_string(cell.id) + ": cannot triangulate its end cap: " + e.what());
+      }
+      if (tris.empty()) fail_input(file, "cell " + std::to_string(cell.id) + ": its end cap has no area");
+      double area = 0;
+      for (const auto& t : tris) {
+        const Vec3 a = out.vertices[t[0]], b = out.vertices[t[1]], c = out.vertices[t[2]];
+        area += 0.5 * ((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+        if (l == 0)
+          out.triangles.push_back({uint32_t(t[0]), uint32_t(t[1]), uint32_t(t[2])});  // up, +z
+        else
+          out.triangles.push_back({uint32_t(t[0]), uint32_t(t[2]), uint32_t(t[1])});  // down, -z
+      }
+      if (l == 0) v.top_area = area;
+      out.cap_triangles += tris.size();
+    }
+    v.count = out.triangles.size() - v.first;
+    // Volume and centroid by the divergence theorem, about a point of the
+    // volume's own (less cancellation than about the origin).
+    Vec3 ref = out.vertices[out.triangles[v.first][0]];
+    double vol = 0;
+    Vec3 cen;
+    for (size_t t = v.first; t < v.first + v.count; ++t) {
+      const Vec3 a = out.vertices[out.triangles[t][0]] - ref, b = out.vertices[out.triangles[t][1]] - ref,
+                 c = out.vertices[out.triangles[t][2]] - ref;
+      double w = dot(a, cross(b, c)) / 6.0;
+      vol += w;
+      cen += (a + b + c) * (w / 4.0);
+    }
+    if (!(vol > 0))
+      fail_input(file, "cell " + std::to_string(cell.id) + ": its volume is not positive (" + std::to_string(vol) + ")");
+    v.volume = vol;
+    v.centroid = cen / vol + ref;
+    out.volumes.push_back(std::move(v));
+  }
+  return out;
+}
+
+std::string pattern_obj_bytes(const LoftedPattern& p, const std::vector<std::string>& header) {
+  std::string s;
+  s.reserve(p.vertices.size() * 48 + p.triangles.size() * 24);
+  for (const std::string& h : header) s += "# " + h + "\n";
+  char buf[64];
+  auto num = [&](double x) {
+    if (x == 0) x = 0;  // no "-0"
+    auto r = std::to_chars(buf, buf + sizeof buf, x);
+    s.append(buf, r.ptr);
+  };
+  for (const Vec3& v : p.vertices) {
+    s += "v ";
+    num(v.x);
+    s += ' ';
+    num(v.y);
+    s += ' ';
+    num(v.z);
+    s += '\n';
+  }
+  for (const auto& v : p.volumes) {
+    s += "o volume_" + std::to_string(v.id) + "\n";
+    for (size_t t = v.first; t < v.first + v.count; ++t) {
+      const auto& tri = p.triangles[t];
+      s += "f " + std::to_string(tri[0] + 1) + " " + std::to_string(tri[1] + 1) + " " + std::to_string(tri[2] + 1) + "\n";
+    }
+  }
+  return s;
+}
+
+Json library_json(const std::string& library_path, const std::vector<std::string>& patterns) {
+  struct Row {
+    std::string texture, material;
+    Vec2 uv;
+    std::string rel, sha;
+  };
+  std::vector<Row> rows;
+  const fs::path base = fs::absolute(library_path).lexically_normal().parent_path();
+  for (const std::string& pj : patterns) {
+    Pattern p = read_pattern(pj);  // validates the pattern and its OBJ
+    Row r;
+    r.texture = p.texture;
+    r.material = p.material;
+    r.uv = p.impact_uv;
+    r.rel = fs::absolute(pj).lexically_normal().lexically_proximate(base).generic_string();
+    r.sha = sha256_hex(read_file(pj));
+    rows.push_back(std::move(r));
+  }
+  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+    return std::tie(a.texture, a.material, a.uv.y, a.uv.x, a.rel) < std::tie(b.texture, b.material, b.uv.y, b.uv.x, b.rel);
+  });
+  for (size_t i = 1; i < rows.size(); ++i)
+    if (rows[i].rel == rows[i - 1].rel) fail_usage("pattern " + rows[i].rel + " is given twice");
+  Json j = make_header("crackkit.library", 1, "crackmesh");
+  Json entries = Json::array();
+  std::map<std::string, int> textures, materials;
+  for (const Row& r : rows) {
+    entries.push_back({{"texture", r.texture},
+                       {"material", r.material},
+                       {"impact", Json::array({r.uv.x, r.uv.y})},
+                       {"pattern", r.rel},
+                       {"pattern_sha256", r.sha}});
+    ++textures[r.texture];
+    ++materials[r.material];
+  }
+  j["entries"] = entries;
+  j["textures"] = textures;
+  j["materials"] = materials;
+  return j;
+}
+
+void draw_pattern_png(const LoftedPattern& p, const std::string& path, double explode) {
+  // Each volume pushed out from the pattern's centre (in x, y), then viewed
+  // from above at a slant: rotate about z by 30 degrees, tilt 55 degrees.
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const Vec3& v : p.vertices)
+    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], v[c]), hi[c] = std::max(hi[c], v[c]);
+  const Vec3 mid = (lo + hi) * 0.5;
+  const double ca = std::cos(M_PI / 6), sa = std::sin(M_PI / 6), ct = std::cos(55 * M_PI / 180), stt = std::sin(55 * M_PI / 180);
+  auto view = [&](Vec3 q) {
+    Vec3 r{ca * q.x - sa * q.y, sa * q.x + ca * q.y, q.z};
+    return Vec3{r.x, ct * r.y + stt * r.z, -stt * r.y + ct * r.z};  // x right, y up on screen, z towards the viewer
+  };
+  struct Tri {
+    std::array<Vec3, 3> s;
+    double depth;
+    float shade;
+    int vol;
+  };
+  std::vector<Tri> tris;
+  const Vec3 light = normalized(Vec3{-0.3, 0.5, 0.8});
+  for (const auto& v : p.volumes) {
+    Vec3 off{(v.centroid.x - mid.x) * explode, (v.centroid.y - mid.y) * explode, 0};
+    for (size_t t = v.first; t < v.first + v.count; ++t) {
+      Tri tr;
+      for (int c = 0; c < 3; ++c) tr.s[c] = view(p.vertices[p.triangles[t][c]] + off);
+      Vec3 n = cross(tr.s[1] - tr.s[0], tr.s[2] - tr.s[0]);
+      if (n.z <= 0) continue;  // facing away
+      tr.shade = static_cast<float>(0.35 + 0.65 * std::max(0.0, dot(normalized(n), light)));
+      tr.depth = (tr.s[0].z + tr.s[1].z + tr.s[2].z) / 3;
+      tr.vol = v.id;
+      tris.push_back(tr);
+    }
+  }
+  std::stable_sort(tris.begin(), tris.end(), [](const Tri& a, const Tri& b) { return a.depth < b.depth; });
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const Tri& t : tris)
+    for (const Vec3& s : t.s) x0 = std::min(x0, s.x), y0 = std::min(y0, s.y), x1 = std::max(x1, s.x), y1 = std::max(y1, s.y);
+  const int W = 1024, H = 768, pad = 16;
+  const double sc = std::min((W - 2 * pad) / std::max(x1 - x0, 1e-12), (H - 2 * pad) / std::max(y1 - y0, 1e-12));
+  Canvas cv(W, H, {0.12f, 0.12f, 0.14f});
+  for (const Tri& t : tris) {
+    std::vector<std::array<double, 2>> poly;
+    for (const Vec3& s : t.s) poly.push_back({pad + (s.x - x0) * sc, H - pad - (s.y - y0) * sc});
+    auto col = palette(t.vol);
+    cv.fill_polygon(poly, {col[0] * t.shade, col[1] * t.shade, col[2] * t.shade}, 1.0f);
+  }
+  cv.save_png(path);
+}
+
+void run_crackmesh(const MeshOptions& o) {
+  if (o.library) {
+    if (o.inputs.empty()) fail_usage("--library needs at least one PATTERN.json");
+    for (const std::string& in : o.inputs) check_not_same_file(in, o.output);
+    Json j = library_json(o.output, o.inputs);
+    write_file_atomic(o.output, dump_canonical(j));
+    return;
+  }
+  if (o.inputs.size() != 1) fail_usage("give exactly one CELLS.json (or --library with PATTERN.json files)");
+  if (o.output == "-") fail_usage("-o: the pattern OBJ must be a file (PATTERN.json names it)");
+  const std::string& input = o.inputs[0];
+  std::string json_path = o.json;
+  if (json_path.empty()) json_path = fs::path(o.output).replace_extension(".json").string();
+  if (json_path == o.output) fail_usage("--json: the side file would overwrite the OBJ (" + o.output + ")");
+  check_not_same_file(input, o.output);
+  check_not_same_file(input, json_path);
+  const std::string file = display_name(input);
+  std::string bytes = read_file(input);
+  Json j = parse_json(bytes, file);
+  check_header(j, "crackkit.cells", 1, file);
+  CellsDoc d = cells_from_json(j, file);
+  LoftedPattern lp = loft_cells(d, file);
+
+  const fs::path json_dir = fs::absolute(json_path).lexically_normal().parent_path();
+  auto rel = [&](const std::string& p) {
+    if (p == "-") return std::string("-");
+    return fs::absolute(p).lexically_normal().lexically_proximate(json_dir).generic_string();
+  };
+  const std::string in_sha = sha256_hex(bytes);
+  std::vector<std::string> header = {
+      "crackkit pattern: one closed volume per object, pattern space (impact at the origin, y = -rows,",
+      "surface z = 0, depth along -z, 1 unit = the grid's width)",
+      "generator: " + make_header("x", 1, "crackmesh")["generator"].get<std::string>(),
+      "source: " + rel(input) + " sha256 " + in_sha,
+  };
+  const std::string obj = pattern_obj_bytes(lp, header);
+
+  Json pj = make_header("crackkit.pattern", 1, "crackmesh");
+  pj["obj"] = rel(o.output);
+  pj["obj_sha256"] = sha256_hex(obj);
+  pj["source"] = {{"cells", rel(input)}, {"sha256", in_sha}};
+  auto info = [&](const char* k, Json dflt) { return d.info.contains(k) ? d.info[k] : dflt; };
+  pj["texture"] = info("texture", "unknown");
+  pj["texture_sha256"] = info("texture_sha256", "");
+  pj["material"] = info("material", "unknown");
+  pj["mode"] = info("mode", "");
+  pj["crush"] = info("crush", nullptr);
+  Json uv = info("impact_uv", nullptr);
+  if (uv.is_null() && d.has_grid) uv = Json::array({d.impact.x / (d.grid_w - 1), d.impact.y / (d.grid_h - 1)});
+  if (uv.is_null()) uv = Json::array({0.5, 0.5});
+  pj["impact_uv"] = uv;
+  pj["impact_node"] = Json::array({d.impact.x, d.impact.y});
+  if (d.has_grid) pj["grid"] = Json::array({d.grid_w, d.grid_h});
+  pj["scale"] = lp.scale;
+  pj["depth"] = d.depth;
+  Json ld = Json::array();
+  for (const CellsLayer& L : d.layers) ld.push_back(L.depth);
+  pj["layer_depths"] = ld;
+  Json lz = Json::array();
+  for (double z : lp.level_z) lz.push_back(z);
+  pj["levels_z"] = lz;
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const Vec3& v : lp.vertices)
+    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], v[c]), hi[c] = std::max(hi[c], v[c]);
+  pj["extent"] = {{"min", Json::array({lo.x, lo.y, lo.z})}, {"max", Json::array({hi.x, hi.y, hi.z})}};
+  Json vols = Json::array();
+  double total = 0;
+  for (const auto& v : lp.volumes) {
+    vols.push_back({{"id", v.id},
+                    {"triangles", Json::array({static_cast<long long>(v.first), static_cast<long long>(v.count)})},
+                    {"volume", v.volume},
+                    {"centroid", Json::array({v.centroid.x, v.centroid.y, v.centroid.z})},
+                    {"top_area", v.top_area},
+                    {"neighbours", v.neighbours},
+                    {"outside", v.outside}});
+    total += v.volume;
+  }
+  pj["volumes"] = vols;
+  pj["total_volume"] = total;
+  pj["stats"] = {{"vertices", static_cast<long long>(lp.vertices.size())},
+                 {"triangles", static_cast<long long>(lp.triangles.size())},
+                 {"wall_triangles", static_cast<long long>(lp.wall_triangles)},
+                 {"cap_triangles", static_cast<long long>(lp.cap_triangles)}};
+  const std::string pattern = dump_canonical(pj);
+  if (!o.debug_png.empty()) draw_pattern_png(lp, o.debug_png);
+  // The OBJ first, PATTERN.json (which names it) last; remove the OBJ if the second write fails.
+  write_file_atomic(o.output, obj);
+  try {
+    write_file_atomic(json_path, pattern);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(o.output, ec);
+    throw;
+  }
+}
+
+}  // namespace crackkit

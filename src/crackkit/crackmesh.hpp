@@ -1,0 +1,72 @@
+// crackmesh: every cell lofted through the layers into one closed crack
+// volume (DESIGN.md §4-5), written as a pattern OBJ (one `o volume_<id>` per
+// volume, pattern space) plus PATTERN.json; and the crack library
+// (library.json) over many patterns. Formats: docs/format-cells.md.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "crackkit/json.hpp"
+#include "crackkit/vec.hpp"
+#include "crackkit/volumize.hpp"
+
+namespace crackkit {
+
+// The lofted pattern in memory, in pattern space (impact at the origin,
+// x along the grid's columns, y = -rows, surface z = 0, depth along -z, one
+// unit = the grid's width: W - 1 node steps).
+struct LoftedPattern {
+  std::vector<Vec3> vertices;  // shared: a wall vertex appears once, however many volumes use it
+  std::vector<std::array<uint32_t, 3>> triangles;  // volume by volume, outward
+  struct Volume {
+    int id = 0;
+    size_t first = 0, count = 0;  // triangle range
+    double volume = 0;
+    Vec3 centroid;
+    double top_area = 0;  // area of its end cap at the surface (pattern units^2)
+    std::vector<int> neighbours;
+    bool outside = false;
+  };
+  std::vector<Volume> volumes;
+  std::vector<double> level_z;  // z of each ring level lofted through (surface first)
+  double scale = 1;             // pattern units per grid unit (1 / (W - 1))
+  // Per chain, per level pair: how its wall was split (shared by both sides).
+  size_t wall_triangles = 0, cap_triangles = 0;
+};
+
+// Grid (PSLG) space -> pattern space, as crackmesh applies it.
+Vec2 to_pattern_xy(const CellsDoc& d, Vec2 grid);
+
+// Lofts every cell. Walls: for each chain and each pair of consecutive
+// levels, a triangle strip between the chain's two polylines resampled at
+// the union of their arc-length parameters, computed once per chain so the
+// two volumes on either side use the same vertices and the same triangles
+// in opposite orientation. Ends: the cell's ring (with holes) at the top and
+// bottom levels, triangulated by CGAL constrained Delaunay. Throws
+// Error(BadInput) naming `file` for cells it cannot close.
+LoftedPattern loft_cells(const CellsDoc& d, const std::string& file);
+
+struct MeshOptions {
+  std::vector<std::string> inputs;  // CELLS.json, or (with library) PATTERN.json files
+  std::string output;               // PATTERN.obj, or library.json
+  std::string json;                 // PATTERN.json ("" = output with .json)
+  std::string debug_png;
+  bool library = false;
+};
+void run_crackmesh(const MeshOptions& o);
+
+// OBJ bytes of a lofted pattern (deterministic; shortest round-trip numbers).
+std::string pattern_obj_bytes(const LoftedPattern& p, const std::vector<std::string>& header);
+
+// library.json over the given PATTERN.json files: entries sorted by texture,
+// material, impact v then u; paths relative to library.json's folder. Each
+// pattern is read (read_pattern) and must be valid.
+Json library_json(const std::string& library_path, const std::vector<std::string>& patterns);
+
+// An exploded view of the volumes (each pushed away from the pattern's
+// centre), flat shaded: what --debug-png draws.
+void draw_pattern_png(const LoftedPattern& p, const std::string& path, double explode = 0.35);
+
+}  // namespace crackkit
