@@ -13,6 +13,7 @@
 // it (64 booleans of a 1M mesh take minutes on the 2 cores here).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -45,10 +46,17 @@ Mesh geodesic_sphere(int f) {
   for (Vec3& p : v) p = normalized(p);
   // Grid points of neighbouring faces meet on their shared edges; they are
   // welded by position quantised far below the spacing.
-  std::unordered_map<uint64_t, uint32_t> index;
+  struct KeyHash {
+    size_t operator()(const std::array<int64_t, 3>& k) const {
+      uint64_t h = static_cast<uint64_t>(k[0]) * 0x9E3779B97F4A7C15ULL;
+      h ^= static_cast<uint64_t>(k[1]) * 0xC2B2AE3D27D4EB4FULL + (h << 6) + (h >> 2);
+      h ^= static_cast<uint64_t>(k[2]) * 0x165667B19E3779F9ULL + (h << 6) + (h >> 2);
+      return static_cast<size_t>(h);
+    }
+  };
+  std::unordered_map<std::array<int64_t, 3>, uint32_t, KeyHash> index;
   auto vertex = [&](Vec3 q) {
-    auto qz = [](double d) { return static_cast<uint64_t>(static_cast<int64_t>(std::llround(d * 1e9)) & 0x1fffff); };
-    uint64_t key = qz(q.x) | (qz(q.y) << 21) | (qz(q.z) << 42);
+    std::array<int64_t, 3> key{std::llround(q.x * 1e9), std::llround(q.y * 1e9), std::llround(q.z * 1e9)};
     auto it = index.find(key);
     if (it != index.end()) return it->second;
     Vec3 p = normalized(q);
@@ -77,6 +85,12 @@ Mesh geodesic_sphere(int f) {
   return m;
 }
 
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
 long peak_rss_mb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -92,7 +106,7 @@ struct Row {
   int freq;
   size_t tris;
   int vols;
-  double t, t_naive = -1;
+  double t, t_naive = -1, cpu = 0, cpu_naive = -1;
   long rss;
   size_t pieces;
   FractureStats st;
@@ -114,7 +128,9 @@ void run_case(benchmark::State& state, int freq, int vols) {
   Row row{freq, target.triangles.size(), vols, 0, -1, 0, 0, {}};
   for (auto _ : state) {
     auto t0 = std::chrono::steady_clock::now();
+    double c0 = thread_cpu_s();
     FractureResult r = fracture(target, pat, pl, opt);
+    row.cpu = thread_cpu_s() - c0;
     row.t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     row.pieces = r.pieces.size();
     row.st = r.stats;
@@ -123,7 +139,9 @@ void run_case(benchmark::State& state, int freq, int vols) {
   row.rss = peak_rss_mb();
   if (row.tris <= env_or("CRACKKIT_BENCH_NAIVE_MAX_TRIS", 120000)) {
     auto t0 = std::chrono::steady_clock::now();
+    double c0 = thread_cpu_s();
     std::vector<double> nv = fracture_naive_volumes(target, pat, pl);
+    row.cpu_naive = thread_cpu_s() - c0;
     row.t_naive = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     benchmark::DoNotOptimize(nv.data());
   }
@@ -134,6 +152,8 @@ void run_case(benchmark::State& state, int freq, int vols) {
   state.counters["peak_rss_MB"] = static_cast<double>(row.rss);
   state.counters["naive_s"] = row.t_naive;
   state.counters["naive_ratio"] = row.t_naive > 0 ? row.t_naive / row.t : -1;
+  state.counters["cpu_ms"] = row.cpu * 1e3;
+  state.counters["naive_cpu_ratio"] = row.cpu_naive > 0 ? row.cpu_naive / row.cpu : -1;
   g_rows.push_back(row);
 }
 
@@ -156,17 +176,19 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
 
   std::printf("\nfracture: icosphere x radial pattern, one fracture() call, one core\n");
-  std::printf("%9s %5s %7s %10s %12s %8s %10s %8s  | split: %6s %6s %8s %8s %8s\n", "triangles", "vols", "pieces",
-              "time_ms", "tri_per_s", "rss_MB", "naive_ms", "ratio", "select", "build", "corefine", "classify",
-              "assemble");
+  std::printf("wall = elapsed, cpu = this thread's CPU time (the machine is shared: cpu is the fair figure)\n");
+  std::printf("%9s %5s %7s %9s %9s %12s %7s %10s %10s %9s  | split: %6s %6s %8s %8s %8s\n", "triangles", "vols",
+              "pieces", "wall_ms", "cpu_ms", "tri_per_cpu_s", "rss_MB", "naive_cpu", "naive_wall", "cpu_ratio",
+              "select", "build", "corefine", "classify", "assemble");
   for (const Row& r : g_rows) {
-    char naive[32] = "skipped", ratio[32] = "-";
+    char naive[32] = "skipped", nwall[32] = "skipped", ratio[32] = "-";
     if (r.t_naive > 0) {
-      std::snprintf(naive, sizeof naive, "%.1f", r.t_naive * 1e3);
-      std::snprintf(ratio, sizeof ratio, "%.1fx", r.t_naive / r.t);
+      std::snprintf(naive, sizeof naive, "%.1f", r.cpu_naive * 1e3);
+      std::snprintf(nwall, sizeof nwall, "%.1f", r.t_naive * 1e3);
+      std::snprintf(ratio, sizeof ratio, "%.1fx", r.cpu_naive / r.cpu);
     }
-    std::printf("%9zu %5d %7zu %10.2f %12.0f %8ld %10s %8s  | ms:    %6.1f %6.1f %8.1f %8.1f %8.1f\n", r.tris, r.vols,
-                r.pieces, r.t * 1e3, r.tris / r.t, r.rss, naive, ratio, r.st.seconds_select * 1e3,
+    std::printf("%9zu %5d %7zu %9.2f %9.2f %12.0f %7ld %10s %10s %9s  | ms:    %6.1f %6.1f %8.1f %8.1f %8.1f\n", r.tris,
+                r.vols, r.pieces, r.t * 1e3, r.cpu * 1e3, r.tris / r.cpu, r.rss, naive, nwall, ratio, r.st.seconds_select * 1e3,
                 r.st.seconds_build * 1e3, r.st.seconds_corefine * 1e3, r.st.seconds_classify * 1e3,
                 r.st.seconds_assemble * 1e3);
   }
@@ -175,11 +197,11 @@ int main(int argc, char** argv) {
     int n = 0;
     for (const Row& r : g_rows)
       if (r.vols == vols && r.tris >= 9000) {
-        double x = std::log(static_cast<double>(r.tris)), y = std::log(r.t);
+        double x = std::log(static_cast<double>(r.tris)), y = std::log(r.cpu);
         sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
       }
     if (n >= 2)
-      std::printf("scaling exponent (10k..%s, %d volumes): %.3f\n", max_tris >= 1e6 ? "1M" : "max", vols,
+      std::printf("scaling exponent of cpu time (10k..%s, %d volumes): %.3f\n", max_tris >= 1e6 ? "1M" : "max", vols,
                   (n * sxy - sx * sy) / (n * sxx - sx * sx));
   }
   return 0;
