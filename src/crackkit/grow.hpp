@@ -170,6 +170,8 @@ Json cracks_to_json(const std::vector<Crack>& cracks);
 // parents, starts, junctions, end reasons, check_cracks). Error(BadInput).
 std::vector<Crack> cracks_from_json(const Json& arr, int w, int h, const std::string& file, const std::string& where);
 GrowDoc read_grow(const std::string& path);
+// The same from bytes already read (`file` names them in messages).
+GrowDoc parse_grow(const std::string& bytes, const std::string& file);
 
 // Draws cracks over the texture (roots and branches in different colours,
 // impact, crushed disc, junctions, tips).

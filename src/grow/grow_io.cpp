@@ -200,9 +200,11 @@ Json grow_to_json(const GrowResult& r, const GrowOptions& o, const Material& m, 
   return j;
 }
 
-GrowDoc read_grow(const std::string& path) {
-  std::string file = display_name(path);
-  Json j = read_json_file(path, "crackkit.grow", 1);
+GrowDoc read_grow(const std::string& path) { return parse_grow(read_file(path), display_name(path)); }
+
+GrowDoc parse_grow(const std::string& bytes, const std::string& file) {
+  Json j = parse_json(bytes, file);
+  check_header(j, "crackkit.grow", 1, file);
   GrowDoc d;
   const Json& g = need_array(j, "grid", file);
   if (g.size() != 2) fail_input(file, "grid: expected [W, H]");
@@ -297,7 +299,11 @@ void run_crackgrow(const GrowOptions& in) {
   GrowOptions o = in;
   if (!o.impact_given_px && (o.impact_u < 0 || o.impact_u > 1 || o.impact_v < 0 || o.impact_v > 1))
     fail_usage("--impact: " + fmt(o.impact_u) + "," + fmt(o.impact_v) + " is outside [0,1]x[0,1]");
+  if (!std::isfinite(o.force)) fail_usage("--force: must be a finite number greater than 0");
   if (!(o.force > 0)) fail_usage("--force: " + fmt(o.force) + " must be greater than 0");
+  if (o.channel != "auto" && o.channel != "alpha" && o.channel != "luma" &&
+      (o.channel.empty() || o.channel.size() > 3 || o.channel.find_first_not_of("0123456789") != std::string::npos))
+    fail_usage("--channel: '" + o.channel + "' is not auto, alpha, luma or a channel index");
   if (o.impact_radius < 0) fail_usage("--impact-radius: " + fmt(o.impact_radius) + " must not be negative");
   check_not_same_file(o.texture, o.output);
   if (!o.debug_png.empty()) check_not_same_file(o.texture, o.debug_png);

@@ -284,7 +284,7 @@ LayerResult build_layers(const GrowDoc& doc, const std::vector<StrengthGrid>& gr
   for (int k = 0; k < n; ++k) {
     Layer L;
     L.index = k;
-    L.depth = n > 1 ? params.depth * k / (n - 1) : 0.0;
+    L.depth = n > 1 ? params.depth * (static_cast<double>(k) / (n - 1)) : 0.0;
     L.mip = mips[k];
     L.segments = static_cast<int>(segs.size());
     if (k > 0) L.rerouted = router.route_all(segs, grids[k], params.corridor);

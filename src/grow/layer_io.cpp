@@ -72,7 +72,7 @@ void run_cracklayer(const LayerOptions& o) {
   if (!(o.params.depth > 0)) fail_usage("--depth: must be greater than 0");
   check_not_same_file(o.grow, o.output);
   std::string grow_bytes = read_file(o.grow);
-  GrowDoc doc = read_grow(o.grow);
+  GrowDoc doc = parse_grow(grow_bytes, display_name(o.grow));
   std::string tex_path = o.texture;
   if (tex_path.empty()) {
     if (o.grow == "-") fail_usage("--texture: needed when GROW.json comes from stdin");

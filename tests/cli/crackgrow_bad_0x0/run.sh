@@ -1,0 +1,7 @@
+# A PNG claiming 0x0 pixels: exit 1 (libpng also prints its own line).
+: # in/zero.png is copied in
+crackgrow zero.png -o out.json
+rc=$?
+[ -e out.json ] && echo "output file left behind"
+ls .*.tmp* 2>/dev/null && echo "temporary file left behind"
+exit $rc

@@ -1,0 +1,7 @@
+# An impact pixel outside the image: exit 2.
+cp "$DATA/textures/fig35.png" .
+crackgrow fig35.png -o out.json --impact-px 10,256
+rc=$?
+[ -e out.json ] && echo "output file left behind"
+ls .*.tmp* 2>/dev/null && echo "temporary file left behind"
+exit $rc

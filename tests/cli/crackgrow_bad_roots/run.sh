@@ -1,0 +1,7 @@
+# More than 8 roots at a point impact: exit 2.
+cp "$DATA/textures/fig35.png" .
+crackgrow fig35.png -o out.json --roots 9
+rc=$?
+[ -e out.json ] && echo "output file left behind"
+ls .*.tmp* 2>/dev/null && echo "temporary file left behind"
+exit $rc

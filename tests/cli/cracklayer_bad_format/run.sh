@@ -1,0 +1,7 @@
+# A JSON file of another format: exit 1.
+cp "$DATA/textures/fig35.png" .; crackgrow fig35.png -o g.json --grid 65x65; sed "s/\"crackkit.grow\"/\"crackkit.pslg\"/" g.json >p.json
+cracklayer p.json -o out.json
+rc=$?
+[ -e out.json ] && echo "output file left behind"
+ls .*.tmp* 2>/dev/null && echo "temporary file left behind"
+exit $rc

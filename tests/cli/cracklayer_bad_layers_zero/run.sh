@@ -1,0 +1,7 @@
+# Fewer than 1 layer: exit 2.
+cp "$DATA/textures/fig35.png" .; crackgrow fig35.png -o g.json --grid 65x65
+cracklayer g.json -o out.json --layers 0
+rc=$?
+[ -e out.json ] && echo "output file left behind"
+ls .*.tmp* 2>/dev/null && echo "temporary file left behind"
+exit $rc
