@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000));
   app.add_option("--camera", o.camera, "Camera AZ,EL,DIST (degrees, degrees, world units); default frames the object");
   app.add_option("--impact", o.impact, "Impact point X,Y,Z (snapped to the surface); shows the pattern there");
+  app.add_option("--click", o.click,
+                 "Place the impact as a mouse click at pixel PX,PY would (from the top-left; the ray pick)")
+      ->excludes("--impact");
   app.add_option("--force", o.force, "Impact force (fracture: 1 = sized to the target)")
       ->check(CLI::Range(0.01, 100.0))
       ->capture_default_str();

@@ -97,6 +97,7 @@ GpuMesh make_gpu(const std::vector<Vertex>& verts, const std::vector<uint32_t>& 
   GpuMesh g;
   g.smooth = smooth;
   g.lines = lines;
+  g.vertices = verts.size();
   glGenVertexArrays(1, &g.vao);
   glBindVertexArray(g.vao);
   glGenBuffers(1, &g.vbo);
@@ -118,48 +119,53 @@ GpuMesh make_gpu(const std::vector<Vertex>& verts, const std::vector<uint32_t>& 
   return g;
 }
 
-// Indexed upload with one colour per triangle: a vertex shared by triangles
-// of different colours is split, every other vertex is kept once.
+// Indexed upload with one colour per triangle. Vertices are welded by value
+// (position, normal, colour as uploaded): a mesh whose vertices are split
+// more than its attributes need (fracture's pieces are) costs the GPU only
+// the distinct ones, and a vertex shared by triangles of different colours
+// is split.
+struct VertexKey {
+  float v[9];
+  bool operator==(const VertexKey& o) const { return std::memcmp(v, o.v, sizeof v) == 0; }
+};
+struct VertexKeyHash {
+  size_t operator()(const VertexKey& k) const {
+    uint64_t h = 1469598103934665603ULL;  // FNV-1a over the bytes
+    const unsigned char* b = reinterpret_cast<const unsigned char*>(k.v);
+    for (size_t i = 0; i < sizeof k.v; ++i) h = (h ^ b[i]) * 1099511628211ULL;
+    return static_cast<size_t>(h);
+  }
+};
+
 GpuMesh upload_with(const crackkit::Mesh& m, const std::vector<std::array<float, 3>>& tri_colour_table,
                     const std::vector<int>& tri_colour) {
   std::vector<Vertex> verts;
   std::vector<uint32_t> idx;
   verts.reserve(m.positions.size());
   idx.reserve(m.triangles.size() * 3);
-  std::vector<int> first_colour(m.positions.size(), -1);
-  std::vector<uint32_t> first_slot(m.positions.size(), 0);
-  std::unordered_map<uint64_t, uint32_t> extra;
+  std::unordered_map<VertexKey, uint32_t, VertexKeyHash> slot;
+  slot.reserve(m.positions.size() * 2);
   bool smooth = m.has_normals();
-  auto add = [&](uint32_t v, int colour) -> uint32_t {
-    if (first_colour[v] == colour) return first_slot[v];
-    if (first_colour[v] >= 0) {
-      uint64_t key = (uint64_t(v) << 20) ^ uint64_t(colour);
-      auto it = extra.find(key);
-      if (it != extra.end()) return it->second;
-    }
-    Vertex x;
-    const auto& p = m.positions[v];
-    x.p[0] = float(p.x), x.p[1] = float(p.y), x.p[2] = float(p.z);
-    if (smooth) {
-      const auto& n = m.normals[v];
-      x.n[0] = float(n.x), x.n[1] = float(n.y), x.n[2] = float(n.z);
-    } else {
-      x.n[0] = x.n[1] = x.n[2] = 0;
-    }
-    const auto& c = tri_colour_table[colour];
-    x.c[0] = c[0], x.c[1] = c[1], x.c[2] = c[2];
-    uint32_t slot = static_cast<uint32_t>(verts.size());
-    verts.push_back(x);
-    if (first_colour[v] < 0) {
-      first_colour[v] = colour;
-      first_slot[v] = slot;
-    } else {
-      extra[(uint64_t(v) << 20) ^ uint64_t(colour)] = slot;
-    }
-    return slot;
-  };
   for (size_t t = 0; t < m.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) idx.push_back(add(m.triangles[t][k], tri_colour[t]));
+    for (int k = 0; k < 3; ++k) {
+      uint32_t vi = m.triangles[t][k];
+      Vertex x;
+      const auto& p = m.positions[vi];
+      x.p[0] = float(p.x), x.p[1] = float(p.y), x.p[2] = float(p.z);
+      if (smooth) {
+        const auto& n = m.normals[vi];
+        x.n[0] = float(n.x), x.n[1] = float(n.y), x.n[2] = float(n.z);
+      } else {
+        x.n[0] = x.n[1] = x.n[2] = 0;
+      }
+      const auto& c = tri_colour_table[tri_colour[t]];
+      x.c[0] = c[0], x.c[1] = c[1], x.c[2] = c[2];
+      VertexKey key;
+      std::memcpy(key.v, &x, sizeof key.v);
+      auto [it, fresh] = slot.emplace(key, static_cast<uint32_t>(verts.size()));
+      if (fresh) verts.push_back(x);
+      idx.push_back(it->second);
+    }
   return make_gpu(verts, idx, smooth, false);
 }
 

@@ -20,6 +20,7 @@ using crackkit::view::Mat4;
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ibo = 0;
   GLsizei count = 0;      // indices (triangles) or vertices (lines)
+  size_t vertices = 0;    // on the GPU (after welding)
   bool smooth = false;    // has vertex normals (else flat shading from derivatives)
   bool lines = false;
   void destroy();

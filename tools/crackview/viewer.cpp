@@ -635,11 +635,12 @@ void Viewer::on_key(GLFWwindow* w, int key, int, int action, int) {
 void Viewer::run() {
   headless_ = !opt_.screenshot.empty();
   parse_size();
-  if (opt_.crack && opt_.impact.empty()) fail_usage("--crack needs --impact X,Y,Z");
+  if (opt_.crack && opt_.impact.empty() && opt_.click.empty()) fail_usage("--crack needs --impact X,Y,Z or --click PX,PY");
   if (opt_.crack && opt_.library.empty()) fail_usage("--crack needs --library LIBRARY.json");
   if (!opt_.files.empty() && opt_.object >= int(opt_.files.size()))
     fail_usage("--object " + std::to_string(opt_.object) + ": only " + std::to_string(opt_.files.size()) + " file(s)");
-  std::vector<double> cam, imp;
+  std::vector<double> cam, imp, click;
+  if (!opt_.click.empty()) click = parse_number_list(opt_.click, 2, "--click");
   if (!opt_.camera.empty()) cam = parse_number_list(opt_.camera, 3, "--camera");
   if (!opt_.impact.empty()) imp = parse_number_list(opt_.impact, 3, "--impact");
   if (!cam.empty() && !(cam[2] > 0)) fail_usage("--camera: DIST must be > 0");
@@ -659,6 +660,11 @@ void Viewer::run() {
     if (!obj_ || obj_->kind != SceneKind::Target) fail_usage("--impact needs a target mesh to hit");
     ensure_crack_session();
     set_impact(crack_->snap({imp[0], imp[1], imp[2]}));
+  }
+  if (!click.empty()) {
+    if (!obj_ || obj_->kind != SceneKind::Target) fail_usage("--click needs a target mesh to hit");
+    pick_at(click[0], click[1]);
+    if (!preview_) fail_input(obj_->path, "--click " + opt_.click + ": no surface under that pixel");
   }
   FrameStats static_frames, animated_frames;
   double crack_to_first_ms = -1;
@@ -702,7 +708,10 @@ void Viewer::run() {
       glFinish();
     } else {
       timed(static_frames, false);
-      std::printf("triangles %zu\n", obj_ ? obj_->triangle_count() : size_t(0));
+      size_t gpu_vertices = 0;
+      for (const auto& g : gpu_parts_) gpu_vertices += g.vertices;
+      std::printf("triangles %zu gpu_vertices %zu draws %zu\n", obj_ ? obj_->triangle_count() : size_t(0), gpu_vertices,
+                  gpu_parts_.size());
       std::printf("static_frame_ms mean %.3f median %.3f frames %zu\n", static_frames.mean(), static_frames.median(),
                   static_frames.ms.size());
       if (opt_.crack) {
@@ -713,14 +722,23 @@ void Viewer::run() {
         glFinish();
         crack_to_first_ms = (now_s() - t0) * 1000.0;
         timed(animated_frames, true);
-        std::printf("pieces %zu triangles %zu\n", pieces_ ? pieces_->parts.size() : size_t(0),
-                    pieces_ ? pieces_->triangle_count() : size_t(0));
+        size_t piece_vertices = 0;
+        for (const auto& g : gpu_pieces_) piece_vertices += g.vertices;
+        std::printf("pieces %zu triangles %zu gpu_vertices %zu draws %zu\n", pieces_ ? pieces_->parts.size() : size_t(0),
+                    pieces_ ? pieces_->triangle_count() : size_t(0), piece_vertices, gpu_pieces_.size());
         std::printf("crack_to_first_frame_ms %.3f (fracture %.3f, pieces to GPU + bodies %.3f, first frame %.3f)\n",
                     crack_to_first_ms, last_fracture_ms_, last_crack_ms_ - last_fracture_ms_,
                     crack_to_first_ms - last_crack_ms_);
         std::printf("animated_frame_ms mean %.3f median %.3f frames %zu\n", animated_frames.mean(),
                     animated_frames.median(), animated_frames.ms.size());
         std::printf("animated_over_static %.3f\n", animated_frames.median() / std::max(static_frames.median(), 1e-9));
+        // The same pieces, frozen where they are: what the animation itself
+        // costs (simulation + one matrix per piece) apart from the geometry.
+        FrameStats frozen;
+        timed(frozen, false);
+        std::printf("pieces_frozen_frame_ms mean %.3f median %.3f frames %zu\n", frozen.mean(), frozen.median(),
+                    frozen.ms.size());
+        std::printf("animated_over_frozen %.3f\n", animated_frames.median() / std::max(frozen.median(), 1e-9));
       }
       std::fflush(stdout);
     }

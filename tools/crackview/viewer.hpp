@@ -18,6 +18,7 @@ struct Options {
   int frames = -1;  // -1: 3 in headless, unlimited in a window
   std::string camera;   // "AZ,EL,DIST"
   std::string impact;   // "X,Y,Z"
+  std::string click;    // "PX,PY": as if clicked there (pixels from the top-left)
   double force = 1.0;
   bool crack = false;
   double time = 0.0;
