@@ -389,7 +389,7 @@ std::string DiffReport::text(double tol) const {
     o << "  first difference: ";
     if (!first_entity.empty()) o << first_entity << ": ";
     o << first_path << ": " << first << "\n";
-    if (!max_path.empty())
+    if (!max_path.empty() && max_abs > 0)
       o << "  largest numeric difference: " << detail::short_num(max_abs) << " at " << max_path << " ("
         << detail::fmt_num(max_a) << " vs " << detail::fmt_num(max_b) << ")\n";
     for (const auto& d : details) o << "  " << d << "\n";
