@@ -17,6 +17,15 @@ echo "after differs from before: $(differ before.png after.png)"
 echo "after twice: $(differ after.png after2.png)"
 line=$(grep -o 't = [0-9.]* s: [0-9]* pieces, [0-9]* moved' log.txt)
 echo "$line" | awk '{ printf "t = %s s, pieces > 4: %s, moved > 4: %s\n", $3, ($5 > 4 ? "yes" : "no " $5), ($7 > 4 ? "yes" : "no " $7) }'
+# A click in the middle of the viewport hits the slab (the ray pick) and
+# shows the same preview as the impact there; a click on the sky hits nothing.
+shot slab.obj --library lib/library.json --click 490,360 --screenshot click.png -v 2>log.txt ||
+  { echo "click failed"; cat log.txt; }
+grep -o 'impact at ([-0-9.]*, 0.050000, [-0-9.]*): pattern grid/glass' log.txt | sed 's/([^,]*,/(X,/; s/, [-0-9.]*)/, Z)/'
+echo "click preview differs from before: $(differ before.png click.png)"
+shot slab.obj --library lib/library.json --click 490,20 --screenshot sky.png 2>err.txt
+echo "click on the sky: exit $? $(sed -n 's/^crackview: error: //p' err.txt)"
+[ -e sky.png ] && echo "sky.png was written"
 # The impact must be on the object: far from it, exit 1 and no picture.
 shot slab.obj --library lib/library.json --impact 0,5,0 --crack --screenshot miss.png 2>/dev/null
 echo "far impact exit $?"
