@@ -87,14 +87,15 @@ std::vector<Material> builtins() {
     v.push_back(m);
   }
   {
-    // Wood: splits along the grain; crossing it costs several times more.
+    // Wood: splits along the grain; crossing it costs 2x, so cracks set off across
+    // the grain zig-zag along it and cross only slowly.
     Material m;
     m.name = "wood";
-    m.description = "fibrous: cracks run along the grain (rows of the texture), crossing it costs 4x";
+    m.description = "fibrous: cracks run along the grain (rows of the texture), crossing it costs 2x";
     m.cost = 1.2;
     m.floor = 0.1;
-    m.meander = 0.1;
-    m.steer = 0.12;
+    m.meander = 0.15;
+    m.steer = 0.6;
     m.lookahead = 0.5;
     m.farsight = 0.3;
     m.farsight_distance = 0.03;
@@ -109,7 +110,7 @@ std::vector<Material> builtins() {
     m.branch_angle = 35.0;
     m.branch_depth = 3;
     m.grain_angle = 0.0;
-    m.grain_anisotropy = 3.0;
+    m.grain_anisotropy = 1.0;
     v.push_back(m);
   }
   return v;
