@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -45,6 +46,14 @@ using FD = SM::Face_index;
 using HD = SM::Halfedge_index;
 using ED = SM::Edge_index;
 using Clock = std::chrono::steady_clock;
+
+// Corefinement checks the triangles near each intersection for
+// self-intersections, so a broken target is refused instead of split into
+// garbage. CRACKKIT_FRACTURE_TRUST_INPUT=1 skips that check (benchmarks measure both).
+const bool kCheckSelfIntersections = [] {
+  const char* e = std::getenv("CRACKKIT_FRACTURE_TRUST_INPUT");
+  return !(e && e[0] == '1');
+}();
 
 double secs(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
 
@@ -356,7 +365,7 @@ std::vector<SplitPart> split_by_volumes(const GeoMesh& target, bool target_close
       vis.m1 = &pm;
       try {
         PMP::corefine(pm, vm,
-                      CGAL::parameters::visitor(vis).edge_is_constrained_map(pcon).throw_on_self_intersection(true),
+                      CGAL::parameters::visitor(vis).edge_is_constrained_map(pcon).throw_on_self_intersection(kCheckSelfIntersections),
                       CGAL::parameters::edge_is_constrained_map(vcon));
       } catch (const PMP::Corefinement::Self_intersection_exception&) {
         fail_input("", "the target self-intersects where crack volume " + std::to_string(vi) +
