@@ -10,6 +10,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <mutex>
 #include <sstream>
 
@@ -153,6 +154,7 @@ void check_ascii_numbers(const std::string& path, const std::string& ext, const 
   bool body = kind != Ply;  // PLY: only after end_header, and only for ascii
   bool ply_ascii = false;
   bool first = true;
+  std::vector<double> off_values;  // OFF: every number after the keyword
   size_t pos = 0;
   int line = 0;
   while (pos < bytes.size()) {
@@ -192,9 +194,19 @@ void check_ascii_numbers(const std::string& path, const std::string& ext, const 
       else if (tok[0] == "facet" && tok.size() > 1 && tok[1] == "normal") from = 2;
       else continue;
     }
-    for (size_t i = from; i < tok.size(); ++i)
+    for (size_t i = from; i < tok.size(); ++i) {
       if (!finite_number(tok[i]))
         fail_input(path, "line " + std::to_string(line) + ": '" + std::string(tok[i]) + "' is not a finite number");
+      if (kind == Off) off_values.push_back(std::strtod(std::string(tok[i]).c_str(), nullptr));
+    }
+  }
+  // A truncated OFF also reads as "success" with garbage: the header's counts
+  // promise at least 3 numbers per vertex and 4 per face.
+  if (kind == Off && off_values.size() >= 2) {
+    double nv = off_values[0], nf = off_values[1];
+    if (nv >= 0 && nf >= 0 && static_cast<double>(off_values.size()) < 3 + 3 * nv + 4 * nf)
+      fail_input(path, "truncated: the header promises " + std::to_string(static_cast<long>(nv)) + " vertices and " +
+                           std::to_string(static_cast<long>(nf)) + " faces");
   }
 }
 
@@ -204,17 +216,22 @@ std::vector<NamedMesh> read_openmesh(const std::string& path, const std::string&
   const std::string ext = extension_lower(path);
   check_ascii_numbers(path, ext, bytes);
   SoupImporter imp;
-  std::ostringstream errors;
   bool ok;
+  std::string why;
   {
     std::lock_guard<std::mutex> lock(om_mutex());
+    // Connected once: OpenMesh's multiplexer does not free a target on
+    // disconnect. Its text is cleared before and collected after each read.
+    static std::ostringstream errors;
     static bool once = [] {
       omlog().disable();
       omout().disable();
+      omerr().disconnect(std::cerr);  // our message quotes it instead
+      omerr().connect(errors);
       return true;
     }();
     (void)once;
-    omerr().connect(errors);
+    errors.str("");
     OpenMesh::IO::Options opt;
     opt += OpenMesh::IO::Options::VertexNormal;
     opt += OpenMesh::IO::Options::VertexTexCoord;
@@ -224,10 +241,10 @@ std::vector<NamedMesh> read_openmesh(const std::string& path, const std::string&
       errors << e.what() << "\n";
       ok = false;
     }
-    omerr().disconnect(errors);
+    omerr().flush();
+    why = errors.str();
   }
   if (!ok) {
-    std::string why = errors.str();
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
     for (char& c : why)
       if (c == '\n') c = ';';

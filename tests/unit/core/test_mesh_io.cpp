@@ -280,6 +280,8 @@ TEST(MeshErrors, OffErrorTextsArePinned) {
     stl.append(2, '\0');
     EXPECT_EQ(read_error(write_text("nan.stl", stl)), "nan.stl: triangle 0: non-finite coordinate");
   }
+  EXPECT_EQ(read_error(write_text("cut.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n")),
+            "cut.off: truncated: the header promises 3 vertices and 1 faces");
   EXPECT_EQ(read_error(write_text("points.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")),
             "points.off: empty mesh: no triangles");
   EXPECT_EQ(read_error(write_text("garbage.ply", "this is not a ply file\n")).substr(0, 37),
