@@ -25,8 +25,7 @@ make_pattern "$work/grid6" 6
 run_bench() {  # label, args...
   local label=$1
   shift
-  xvfb-run -a -s "-screen 0 1280x720x24" crackview --size 1280x720 --bench --frames "$FRAMES" "$@" >"$work/out.txt" ||
-    { echo "$label: crackview failed"; return 1; }
+  shot --bench --frames "$FRAMES" "$@" >"$work/out.txt" || { echo "$label: crackview failed"; return 1; }
   sed "s/^/$label /" "$work/out.txt"
 }
 

@@ -14,10 +14,15 @@ VIEW_SHOT     = xvfb-run -a -s "-screen 0 1280x720x24" $(BIN)/crackview --size 1
 demo: view-demo
 view-demo: $(OUT)/demo/before.png $(OUT)/demo/after.png
 
+# xvfb-run may fail its own clean-up (status 5) after crackview succeeded;
+# crackview writes the PNG atomically, so a PNG that exists after `rm -f` is
+# a success.
 $(OUT)/demo/before.png: $(VIEW_TARGET) $(VIEW_LIBRARY) $(BIN)/crackview
 	@mkdir -p $(@D)
-	$(VIEW_SHOT) $(VIEW_TARGET) --screenshot $@
+	@rm -f $@
+	$(VIEW_SHOT) $(VIEW_TARGET) --screenshot $@ || test -s $@
 
 $(OUT)/demo/after.png: $(VIEW_TARGET) $(VIEW_LIBRARY) $(BIN)/crackview
 	@mkdir -p $(@D)
-	$(VIEW_SHOT) $(VIEW_TARGET) --crack --time $(VIEW_TIME) --screenshot $@
+	@rm -f $@
+	$(VIEW_SHOT) $(VIEW_TARGET) --crack --time $(VIEW_TIME) --screenshot $@ || test -s $@

@@ -88,8 +88,18 @@ make_pattern() {
   printf '{"format": "crackkit.library", "version": 1, "generator": "crackview-test 1", "entries": [{"texture": "grid", "material": "glass", "impact": [0.5, 0.5], "pattern": "pattern.json"}]}\n' >"$dir/library.json"
 }
 
+# crackview's own exit status: xvfb-run sometimes fails its clean-up
+# ("problem while cleaning up temporary directory", status 5) after the
+# program has exited, so the status is passed through a file.
 shot() {
-  xvfb-run -a -s "-screen 0 ${CV_SIZE}x24" crackview --size "$CV_SIZE" "$@"
+  rm -f .shot_rc
+  xvfb-run -a -s "-screen 0 ${CV_SIZE}x24" sh -c 'crackview "$@"; echo $? >.shot_rc' crackview --size "$CV_SIZE" "$@" \
+    2>.shot_err
+  grep -v '^xvfb-run: error: problem while cleaning up' .shot_err >&2
+  local rc
+  rc=$(cat .shot_rc 2>/dev/null || echo 99)
+  rm -f .shot_rc .shot_err
+  return "$rc"
 }
 
 bright() {

@@ -14,17 +14,26 @@ const char* kVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_nrm;
 layout(location = 2) in vec3 a_col;
+layout(location = 3) in float a_piece;
 uniform mat4 u_model, u_view, u_proj;
+uniform int u_batched;           // 1: the model matrix of piece a_piece, from u_models
+uniform samplerBuffer u_models;  // 4 RGBA32F texels (columns) per piece
 out vec3 v_pos;   // view space
 out vec3 v_world;
 out vec3 v_nrm;
 out vec3 v_col;
 void main() {
-  vec4 w = u_model * vec4(a_pos, 1.0);
+  mat4 model = u_model;
+  if (u_batched == 1) {
+    int b = int(a_piece + 0.5) * 4;
+    model = mat4(texelFetch(u_models, b), texelFetch(u_models, b + 1), texelFetch(u_models, b + 2),
+                 texelFetch(u_models, b + 3));
+  }
+  vec4 w = model * vec4(a_pos, 1.0);
   vec4 e = u_view * w;
   v_pos = e.xyz;
   v_world = w.xyz;
-  v_nrm = mat3(u_view) * mat3(u_model) * a_nrm;  // rigid model: no inverse-transpose needed
+  v_nrm = mat3(u_view) * mat3(model) * a_nrm;  // rigid model: no inverse-transpose needed
   v_col = a_col;
   gl_Position = u_proj * e;
 }
@@ -89,6 +98,7 @@ GLuint compile(GLenum type, const char* src, std::string& error) {
 
 struct Vertex {
   float p[3], n[3], c[3];
+  float piece;  // index into the batch's matrices (0 when not batched)
 };
 
 std::array<float, 3> interior_colour() { return {0.82f, 0.42f, 0.28f}; }
@@ -103,9 +113,10 @@ GpuMesh make_gpu(const std::vector<Vertex>& verts, const std::vector<uint32_t>& 
   glGenBuffers(1, &g.vbo);
   glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(verts.size() * sizeof(Vertex)), verts.data(), GL_STATIC_DRAW);
-  for (int a = 0; a < 3; ++a) {
+  for (int a = 0; a < 4; ++a) {
     glEnableVertexAttribArray(a);
-    glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(sizeof(float) * 3 * a));
+    glVertexAttribPointer(a, a < 3 ? 3 : 1, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(sizeof(float) * 3 * a));
   }
   if (!idx.empty()) {
     glGenBuffers(1, &g.ibo);
@@ -137,12 +148,9 @@ struct VertexKeyHash {
   }
 };
 
-GpuMesh upload_with(const crackkit::Mesh& m, const std::vector<std::array<float, 3>>& tri_colour_table,
-                    const std::vector<int>& tri_colour) {
-  std::vector<Vertex> verts;
-  std::vector<uint32_t> idx;
-  verts.reserve(m.positions.size());
-  idx.reserve(m.triangles.size() * 3);
+void append_welded(const crackkit::Mesh& m, const std::vector<std::array<float, 3>>& tri_colour_table,
+                   const std::vector<int>& tri_colour, float piece, std::vector<Vertex>& verts,
+                   std::vector<uint32_t>& idx) {
   std::unordered_map<VertexKey, uint32_t, VertexKeyHash> slot;
   slot.reserve(m.positions.size() * 2);
   bool smooth = m.has_normals();
@@ -160,14 +168,25 @@ GpuMesh upload_with(const crackkit::Mesh& m, const std::vector<std::array<float,
       }
       const auto& c = tri_colour_table[tri_colour[t]];
       x.c[0] = c[0], x.c[1] = c[1], x.c[2] = c[2];
+      x.piece = piece;
       VertexKey key;
       std::memcpy(key.v, &x, sizeof key.v);
       auto [it, fresh] = slot.emplace(key, static_cast<uint32_t>(verts.size()));
       if (fresh) verts.push_back(x);
       idx.push_back(it->second);
     }
-  return make_gpu(verts, idx, smooth, false);
 }
+
+GpuMesh upload_with(const crackkit::Mesh& m, const std::vector<std::array<float, 3>>& tri_colour_table,
+                    const std::vector<int>& tri_colour) {
+  std::vector<Vertex> verts;
+  std::vector<uint32_t> idx;
+  verts.reserve(m.positions.size());
+  idx.reserve(m.triangles.size() * 3);
+  append_welded(m, tri_colour_table, tri_colour, 0.0f, verts, idx);
+  return make_gpu(verts, idx, m.has_normals(), false);
+}
+
 
 }  // namespace
 
@@ -179,25 +198,91 @@ void GpuMesh::destroy() {
   count = 0;
 }
 
+namespace {
+void material_colours(const crackkit::Mesh& m, std::vector<std::array<float, 3>>& table, std::vector<int>& tri_colour) {
+  table.clear();
+  tri_colour.assign(m.triangles.size(), 0);
+  for (const auto& mat : m.materials) {
+    if (mat.name.rfind("interior", 0) == 0)
+      table.push_back(interior_colour());
+    else
+      table.push_back({float(mat.base_color[0]), float(mat.base_color[1]), float(mat.base_color[2])});
+  }
+  if (table.empty()) table.push_back({0.8f, 0.8f, 0.8f});
+  for (size_t t = 0; t < m.triangles.size() && t < m.tri_material.size(); ++t) {
+    int k = m.tri_material[t];
+    tri_colour[t] = (k >= 0 && k < int(table.size())) ? k : 0;
+  }
+}
+}  // namespace
+
 GpuMesh upload_mesh(const crackkit::Mesh& m, int colour_index) {
   std::vector<std::array<float, 3>> table;
   std::vector<int> tri_colour(m.triangles.size(), 0);
-  if (colour_index >= 0) {
+  if (colour_index >= 0)
     table.push_back(crackkit::palette(colour_index));
-  } else {
-    for (const auto& mat : m.materials) {
-      if (mat.name.rfind("interior", 0) == 0)
-        table.push_back(interior_colour());
-      else
-        table.push_back({float(mat.base_color[0]), float(mat.base_color[1]), float(mat.base_color[2])});
-    }
-    if (table.empty()) table.push_back({0.8f, 0.8f, 0.8f});
-    for (size_t t = 0; t < m.triangles.size() && t < m.tri_material.size(); ++t) {
-      int k = m.tri_material[t];
-      tri_colour[t] = (k >= 0 && k < int(table.size())) ? k : 0;
-    }
-  }
+  else
+    material_colours(m, table, tri_colour);
   return upload_with(m, table, tri_colour);
+}
+
+GpuBatch upload_batch(const std::vector<const crackkit::Mesh*>& meshes) {
+  GpuBatch b;
+  std::vector<Vertex> verts;
+  std::vector<uint32_t> idx;
+  bool smooth = true;
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    std::vector<std::array<float, 3>> table;
+    std::vector<int> tri_colour;
+    material_colours(*meshes[i], table, tri_colour);
+    append_welded(*meshes[i], table, tri_colour, static_cast<float>(i), verts, idx);
+    smooth = smooth && meshes[i]->has_normals();
+  }
+  b.mesh = make_gpu(verts, idx, smooth, false);
+  b.pieces = meshes.size();
+  glGenBuffers(1, &b.tbo);
+  glBindBuffer(GL_TEXTURE_BUFFER, b.tbo);
+  glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(std::max<size_t>(1, b.pieces) * 16 * sizeof(float)), nullptr,
+               GL_STREAM_DRAW);
+  glGenTextures(1, &b.tex);
+  glBindTexture(GL_TEXTURE_BUFFER, b.tex);
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, b.tbo);
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  glBindTexture(GL_TEXTURE_BUFFER, 0);
+  return b;
+}
+
+void GpuBatch::set_models(const std::vector<Mat4>& models) {
+  std::vector<float> f(models.size() * 16);
+  for (size_t i = 0; i < models.size(); ++i) {
+    auto m = models[i].to_float();
+    std::copy(m.begin(), m.end(), f.begin() + i * 16);
+  }
+  glBindBuffer(GL_TEXTURE_BUFFER, tbo);
+  glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(f.size() * sizeof(float)), f.data());
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+void GpuBatch::destroy() {
+  mesh.destroy();
+  if (tex) glDeleteTextures(1, &tex);
+  if (tbo) glDeleteBuffers(1, &tbo);
+  tex = tbo = 0;
+  pieces = 0;
+}
+
+void Renderer::draw_batch(const GpuBatch& b, bool wire, std::array<float, 3> colour) {
+  if (!b.mesh.vao) return;
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_BUFFER, b.tex);
+  glUniform1i(u_models_, 0);
+  glUniform1i(u_batched_, 1);
+  if (wire)
+    draw_wire(b.mesh, Mat4::identity(), colour);
+  else
+    draw(b.mesh, Mat4::identity());
+  glUniform1i(u_batched_, 0);
+  glBindTexture(GL_TEXTURE_BUFFER, 0);
 }
 
 GpuMesh upload_mesh_coloured(const crackkit::Mesh& m, const std::vector<int>& tri_colour) {
@@ -257,11 +342,13 @@ bool Renderer::init(std::string& error) {
   u_alpha_ = glGetUniformLocation(prog_, "u_alpha");
   u_smooth_ = glGetUniformLocation(prog_, "u_smooth");
   u_scale_ = glGetUniformLocation(prog_, "u_scale");
+  u_batched_ = glGetUniformLocation(prog_, "u_batched");
+  u_models_ = glGetUniformLocation(prog_, "u_models");
   // Unit ground quad in xz, scaled per frame by its model matrix.
   std::vector<Vertex> q(4);
   const float xz[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   for (int i = 0; i < 4; ++i) {
-    q[i] = Vertex{{xz[i][0], 0, xz[i][1]}, {0, 1, 0}, {0.3f, 0.3f, 0.3f}};
+    q[i] = Vertex{{xz[i][0], 0, xz[i][1]}, {0, 1, 0}, {0.3f, 0.3f, 0.3f}, 0.0f};
   }
   ground_ = make_gpu(q, {0, 2, 1, 0, 3, 2}, true, false);
   return true;
@@ -280,6 +367,7 @@ void Renderer::begin_frame(int width, int height, const Mat4& view, const Mat4& 
   auto v = view.to_float(), p = proj.to_float();
   glUniformMatrix4fv(u_view_, 1, GL_FALSE, v.data());
   glUniformMatrix4fv(u_proj_, 1, GL_FALSE, p.data());
+  glUniform1i(u_batched_, 0);
 }
 
 void Renderer::draw(const GpuMesh& m, const Mat4& model, float alpha) {

@@ -35,6 +35,18 @@ GpuMesh upload_mesh(const crackkit::Mesh& m, int colour_index);
 GpuMesh upload_mesh_coloured(const crackkit::Mesh& m, const std::vector<int>& tri_colour);
 GpuMesh upload_lines(const std::vector<crackkit::view::SceneLine>& lines);
 
+// All pieces of a fracture in one vertex buffer (each vertex knows its
+// piece) and their model matrices in a texture buffer: a frame uploads N
+// matrices (64 bytes each) and draws once, however many pieces there are.
+struct GpuBatch {
+  GpuMesh mesh;
+  GLuint tbo = 0, tex = 0;
+  size_t pieces = 0;
+  void set_models(const std::vector<Mat4>& models);
+  void destroy();
+};
+GpuBatch upload_batch(const std::vector<const crackkit::Mesh*>& meshes);
+
 class Renderer {
  public:
   bool init(std::string& error);
@@ -44,6 +56,8 @@ class Renderer {
   // Edges on top of the shaded surface (polygon offset).
   void draw_wire(const GpuMesh& m, const Mat4& model, std::array<float, 3> colour);
   void draw_lines(const GpuMesh& m, const Mat4& model, bool through = false);
+  // A batch with the matrices last given to set_models (wire: edges only).
+  void draw_batch(const GpuBatch& b, bool wire = false, std::array<float, 3> colour = {0, 0, 0});
   // A checkered ground plane at height y, `half` wide around centre.
   void draw_ground(double y, Vec3 centre, double half);
   void destroy();
@@ -51,7 +65,7 @@ class Renderer {
  private:
   GLuint prog_ = 0;
   GLint u_model_ = -1, u_view_ = -1, u_proj_ = -1, u_mode_ = -1, u_colour_ = -1, u_alpha_ = -1, u_smooth_ = -1,
-        u_scale_ = -1;
+        u_scale_ = -1, u_batched_ = -1, u_models_ = -1;
   GpuMesh ground_;
   Mat4 view_, proj_;
 };

@@ -116,7 +116,7 @@ class Viewer {
   std::optional<CrackSession::Preview> preview_;
   GpuMesh gpu_preview_, gpu_marker_;
   std::unique_ptr<SceneObject> pieces_;  // after Crack
-  std::vector<GpuMesh> gpu_pieces_;
+  GpuBatch batch_;  // moving parts: the pieces after Crack, or a pieces file
   Simulation sim_;
   bool animating_ = false;
   double sim_target_ = 0;
@@ -247,8 +247,7 @@ void Viewer::clear_gpu() {
   for (auto& g : gpu_parts_) g.destroy();
   gpu_parts_.clear();
   gpu_lines_.destroy();
-  for (auto& g : gpu_pieces_) g.destroy();
-  gpu_pieces_.clear();
+  batch_.destroy();
 }
 
 int Viewer::viewport_width() const {
@@ -278,7 +277,13 @@ void Viewer::select(int i) {
   if (i >= 0 && i < int(entries_.size()) && entries_[i].obj) obj_ = entries_[i].obj.get();
   if (i < 0 && slab_) obj_ = slab_.get();
   if (!obj_) return;
-  for (const auto& p : obj_->parts) gpu_parts_.push_back(upload_mesh(p.mesh, p.colour_index));
+  if (obj_->kind == SceneKind::Pieces) {
+    std::vector<const Mesh*> meshes;
+    for (const auto& p : obj_->parts) meshes.push_back(&p.mesh);
+    batch_ = upload_batch(meshes);
+  } else {
+    for (const auto& p : obj_->parts) gpu_parts_.push_back(upload_mesh(p.mesh, p.colour_index));
+  }
   if (!obj_->lines.empty()) gpu_lines_ = upload_lines(obj_->lines);
   if (obj_->kind == SceneKind::Flat) {
     cam_.azimuth_deg = 0;
@@ -363,10 +368,11 @@ void Viewer::do_crack() {
     return;
   }
   for (const auto& w : r.warnings) tool_.warn(w);
-  for (auto& g : gpu_pieces_) g.destroy();
-  gpu_pieces_.clear();
+  batch_.destroy();
   pieces_ = std::make_unique<SceneObject>(pieces_object(r, obj_->name + " (cracked)", opt_.seed));
-  for (const auto& p : pieces_->parts) gpu_pieces_.push_back(upload_mesh(p.mesh, -1));
+  std::vector<const Mesh*> meshes;
+  for (const auto& p : pieces_->parts) meshes.push_back(&p.mesh);
+  batch_ = upload_batch(meshes);
   // The ground stays where it was drawn under the intact object.
   fill_simulation(sim_, *pieces_, opt_.seed, ground_height(obj_->bounds(), opt_.drop));
   sim_target_ = 0;
@@ -381,8 +387,7 @@ void Viewer::do_crack() {
 
 void Viewer::reset() {
   if (pieces_) {
-    for (auto& g : gpu_pieces_) g.destroy();
-    gpu_pieces_.clear();
+    batch_.destroy();
     pieces_.reset();
     sim_.clear();
     animating_ = false;
@@ -406,8 +411,6 @@ void Viewer::render_scene(int vw, int vh) {
   Mat4 view = cam_.view(), proj = cam_.projection(double(vw) / vh);
   renderer_.begin_frame(vw, vh, view, proj);
   if (!obj_) return;
-  const SceneObject& shown = pieces_ ? *pieces_ : *obj_;
-  const std::vector<GpuMesh>& gpu = pieces_ ? gpu_pieces_ : gpu_parts_;
   bool moving = pieces_ || obj_->kind == SceneKind::Pieces;
   if (obj_->kind != SceneKind::Flat) {
     Bounds b = obj_->bounds();
@@ -415,12 +418,19 @@ void Viewer::render_scene(int vw, int vh) {
     renderer_.draw_ground(ground, (b.lo + b.hi) * 0.5, std::max(2.0 * length(b.hi - b.lo), 1e-3));
   }
   const std::array<float, 3> wire{0.05f, 0.05f, 0.07f};
-  for (size_t i = 0; i < gpu.size(); ++i) {
-    Mat4 model = moving && i < sim_.size() ? sim_.model(i) : Mat4::identity();
-    renderer_.draw(gpu[i], model);
-    if (wireframe_) renderer_.draw_wire(gpu[i], model, wire);
+  if (moving) {
+    // Per frame: one matrix per piece, one draw.
+    std::vector<Mat4> models(sim_.size());
+    for (size_t i = 0; i < sim_.size(); ++i) models[i] = sim_.model(i);
+    batch_.set_models(models);
+    renderer_.draw_batch(batch_);
+    if (wireframe_) renderer_.draw_batch(batch_, true, wire);
+  } else {
+    for (const GpuMesh& g : gpu_parts_) {
+      renderer_.draw(g, Mat4::identity());
+      if (wireframe_) renderer_.draw_wire(g, Mat4::identity(), wire);
+    }
   }
-  (void)shown;
   if (gpu_lines_.vao) renderer_.draw_lines(gpu_lines_, Mat4::identity());
   if (!pieces_ && preview_ && show_pattern_ && gpu_preview_.vao) {
     renderer_.draw(gpu_preview_, Mat4::identity(), 0.35f);
@@ -723,9 +733,9 @@ void Viewer::run() {
         crack_to_first_ms = (now_s() - t0) * 1000.0;
         timed(animated_frames, true);
         size_t piece_vertices = 0;
-        for (const auto& g : gpu_pieces_) piece_vertices += g.vertices;
-        std::printf("pieces %zu triangles %zu gpu_vertices %zu draws %zu\n", pieces_ ? pieces_->parts.size() : size_t(0),
-                    pieces_ ? pieces_->triangle_count() : size_t(0), piece_vertices, gpu_pieces_.size());
+        piece_vertices = batch_.mesh.vertices;
+        std::printf("pieces %zu triangles %zu gpu_vertices %zu draws 1\n", pieces_ ? pieces_->parts.size() : size_t(0),
+                    pieces_ ? pieces_->triangle_count() : size_t(0), piece_vertices);
         std::printf("crack_to_first_frame_ms %.3f (fracture %.3f, pieces to GPU + bodies %.3f, first frame %.3f)\n",
                     crack_to_first_ms, last_fracture_ms_, last_crack_ms_ - last_fracture_ms_,
                     crack_to_first_ms - last_crack_ms_);
