@@ -261,7 +261,10 @@ Placement place_pattern(const Mesh& target, const Pattern& pattern, const Surfac
   Placement pl;
   pl.origin = hit.point;
   Vec3 d = direction ? *direction : -hit.normal;
-  if (!(length(d) > 0) || !std::isfinite(length(d))) fail_usage("--direction: the impact direction is a zero vector");
+  if (direction && !(length(d) > 0 && std::isfinite(length(d))))
+    fail_usage("--direction: the impact direction is a zero vector");
+  if (!(length(d) > 0 && std::isfinite(length(d))))
+    fail_input("", "the surface normal at the impact is undefined (a degenerate triangle there); give --direction");
   d = normalized(d);
   pl.direction = d;
   // x: the world axis least aligned with the direction, made orthogonal to it.
@@ -282,6 +285,8 @@ Placement place_pattern(const Mesh& target, const Pattern& pattern, const Surfac
   Bounds b = reference_bounds ? *reference_bounds : bounds_of(target.positions);
   double D = max_extent(b);
   if (!(D > 0)) fail_input("", "the target is degenerate (zero size)");
+  if (!(D < 1e100) || !std::isfinite(length(b.hi - b.lo)))
+    fail_input("", "the target's coordinates are too large (extent above 1e100): areas and volumes would overflow");
   pl.scale_xy = 0.6 * D * std::sqrt(opt.force);
   // Thickness at the hit along the direction: the next surface the ray meets.
   double thick = 0;

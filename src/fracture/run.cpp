@@ -187,11 +187,26 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
   if (job.direction && !(length(*job.direction) > 0)) fail_usage("--direction: the impact direction is a zero vector");
   if (job.ray && !(length(Vec3{(*job.ray)[3], (*job.ray)[4], (*job.ray)[5]}) > 0))
     fail_usage("--ray: the ray direction is a zero vector");
-  if (!job.overwrite) {
-    check_not_same_file(job.target, job.output);
-    if (!job.manifest.empty()) check_not_same_file(job.target, job.manifest);
+  // No output may replace an input (the pieces may replace the target with --overwrite)
+  // or another output.
+  {
+    std::vector<std::string> inputs{job.target};
+    if (!job.library.empty()) inputs.push_back(job.library);
+    if (!job.pattern.empty()) inputs.push_back(job.pattern);
+    std::vector<std::string> outputs{job.output};
+    if (!job.manifest.empty()) outputs.push_back(job.manifest);
+    if (!job.debug_png.empty()) outputs.push_back(job.debug_png);
+    for (const std::string& out : outputs)
+      for (const std::string& in : inputs)
+        if (!(job.overwrite && out == job.output && in == job.target)) check_not_same_file(in, out);
+    for (size_t i = 0; i < outputs.size(); ++i)
+      for (size_t k = i + 1; k < outputs.size(); ++k) check_not_same_file(outputs[i], outputs[k]);
+    if (ext == "obj") {  // the .mtl beside an OBJ is an output too
+      std::string mtl = fs::path(job.output).replace_extension(".mtl").string();
+      for (const std::string& in : inputs)
+        if (!(job.overwrite && in == job.target)) check_not_same_file(in, mtl);
+    }
   }
-  if (!job.manifest.empty()) check_not_same_file(job.output, job.manifest);
 
   std::string target_bytes = read_file(job.target);
   Mesh target = read_mesh(job.target);
@@ -201,6 +216,8 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
   if (!job.library.empty()) lib = read_library(job.library);
   Bounds ref = bounds(target);
   double diag = length(ref.hi - ref.lo);
+  if (!(diag < 1e100))
+    fail_input(job.target, "the coordinates are too large (extent above 1e100): areas and volumes would overflow");
 
   std::string tex = job.options.texture;
   if (tex.empty() && !job.library.empty()) {

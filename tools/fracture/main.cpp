@@ -1,6 +1,7 @@
 // fracture: breaks a mesh into sealed pieces at an impact point with a crack
 // pattern from the library (docs/fracture.md). All logic: src/fracture/.
 #include "crackkit/cli.hpp"
+#include "crackkit/error.hpp"
 #include "crackkit/fracture.hpp"
 
 int main(int argc, char** argv) {
@@ -11,8 +12,8 @@ int main(int argc, char** argv) {
   crackkit::FractureJob job;
   crackkit::FractureOptions& o = job.options;
   std::vector<std::string> impacts;
-  std::string ray, direction;
-  double spin = 0, force = 1;
+  std::string ray, direction, spin;
+  double force = 1;
   app.add_option("TARGET", job.target, "Mesh to break: OBJ, OFF, PLY, STL, glTF or GLB")->required();
   auto* lib = app.add_option("--library", job.library, "crackkit.library JSON: the pattern is chosen per impact");
   auto* pat = app.add_option("--pattern", job.pattern, "crackkit.pattern JSON: use this pattern");
@@ -26,8 +27,7 @@ int main(int argc, char** argv) {
                  ->check(CLI::Range(1e-3, 1e3));
   app.add_option("--texture", o.texture, "Library texture to use (default: the target material's texture, else any)");
   app.add_option("--material", o.material, "Library material to use (default: any)");
-  auto* sp = app.add_option("--spin", spin, "Pattern spin about the direction, degrees (default: drawn from --seed)")
-                 ->check(CLI::Range(-360.0, 360.0));
+  app.add_option("--spin", spin, "Pattern spin about the direction, degrees, -360 to 360 (default: drawn from --seed)");
   app.add_option("--seed", o.seed, "Seed of the spin (and nothing else)")->capture_default_str();
   app.add_option("--density", o.density, "Mass per unit volume (mass = density x volume)")
       ->check(CLI::PositiveNumber)
@@ -46,7 +46,11 @@ int main(int argc, char** argv) {
   return tool.run(argc, argv, [&] {
     if (!app.count("--force")) force = 1;
     o.force = force;
-    if (sp->count()) o.spin_deg = spin;
+    if (!spin.empty()) {
+      double d = crackkit::parse_number_list(spin, 1, "--spin")[0];
+      if (!(d >= -360 && d <= 360)) crackkit::fail_usage("--spin: " + spin + " is not in -360 to 360");
+      o.spin_deg = d;
+    }
     for (const std::string& s : impacts) {
       auto v = crackkit::parse_number_list(s, 3, "--impact");
       job.impacts.push_back({v[0], v[1], v[2]});
