@@ -13,7 +13,7 @@ t() {  # name, then the command's arguments
   local name=$1; shift
   fracture "$@" 2>&1 >/dev/null | sed "s#$D#DATA#g" >&2
   local rc=${PIPESTATUS[0]}
-  local left=$(ls | grep -v -E '^(slab|empty|points|nan|index|nonmanifold)\.obj$|^(wrongformat|missing_entry)\.json$' | tr '\n' ' ')
+  local left=$(ls | grep -v -E '^(slab|empty|points|nan|index|nonmanifold|huge|grid3)\.obj$|^(wrongformat|missing_entry|library|grid3)\.json$' | tr '\n' ' ')
   echo "$name: exit $rc; left: ${left:-nothing}"
   rm -f $left
 }
@@ -32,6 +32,13 @@ t library_entry_missing slab.obj --library missing_entry.json --impact 0,0,0.1 -
 t no_entry_for_texture slab.obj $L --texture nosuch --impact 0,0,0.1 -o out.glb
 t output_dir_missing slab.obj $L --impact 0,0,0.1 -o nodir/out.glb --manifest out.json
 t output_is_input slab.obj $L --impact 0,0,0.1 -o slab.obj
+cp "$D/library.json" "$D/grid3.json" "$D/grid3.obj" .
+t manifest_is_the_library slab.obj --library library.json --impact 0,0,0.1 -o out.glb --manifest library.json
+t picture_is_the_pattern slab.obj --pattern grid3.json --impact 0,0,0.1 -o out.glb --debug-png grid3.json
+rm -f library.json grid3.json grid3.obj
+printf 'v 0 0 0\nv 1e300 0 0\nv 0 1e300 0\nv 0 0 1e300\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n' > huge.obj
+t huge_coordinates huge.obj $L --impact 0,0,0 -o out.glb
+rm -f huge.obj
 t bad_output_extension slab.obj $L --impact 0,0,0.1 -o out.stl
 t no_impact slab.obj $L -o out.glb
 t library_and_pattern slab.obj $L --pattern "$D/grid3.json" --impact 0,0,0.1 -o out.glb
