@@ -34,6 +34,8 @@
 // arrangement.cpp) before anything is written.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <set>
@@ -150,6 +152,13 @@ bool blocks(Vec2 p, Vec2 q, Vec2 a, Vec2 b) {
   return dot(u - shared, w - shared) > 0;  // collinear: overlapping if they leave the shared point together
 }
 
+// Do pq and ab cross at one point inside both (exact)?
+bool crosses(Vec2 p, Vec2 q, Vec2 a, Vec2 b) {
+  int o1 = cells::orientation(p, q, a), o2 = cells::orientation(p, q, b);
+  int o3 = cells::orientation(a, b, p), o4 = cells::orientation(a, b, q);
+  return o1 * o2 < 0 && o3 * o4 < 0;
+}
+
 // A uniform bucket grid over segments, for "does this segment touch any?".
 class SegIndex {
  public:
@@ -158,14 +167,23 @@ class SegIndex {
     ny_ = std::max(1, static_cast<int>((y1 - y0 + 4) / kCell) + 1);
     cells_.resize(static_cast<size_t>(nx_) * ny_);
   }
-  void add(Seg s) {
+  void add(Seg s, int tag = -1) {
     int id = static_cast<int>(segs_.size());
     segs_.push_back(s);
+    tags_.push_back(tag);
     stamp_.push_back(0);
     for_cells(s, [&](size_t c) { cells_[c].push_back(id); });
   }
-  // Any stored segment that blocks pq?
-  bool hits(Vec2 p, Vec2 q) {
+  // The first stored segment that blocks pq, or -1 (for diagnostics).
+  int which(Vec2 p, Vec2 q) const {
+    for (size_t i = 0; i < segs_.size(); ++i)
+      if (blocks(p, q, segs_[i].a, segs_[i].b)) return static_cast<int>(i);
+    return -1;
+  }
+  Seg seg(int i) const { return segs_[i]; }
+  // Any stored segment (whose tag is not `skip`) that blocks pq (with
+  // `proper`: that pq crosses at a point inside both)?
+  bool hits(Vec2 p, Vec2 q, int skip = -2, bool proper = false) {
     ++now_;
     bool hit = false;
     for_cells({p, q}, [&](size_t c) {
@@ -173,7 +191,8 @@ class SegIndex {
       for (int id : cells_[c]) {
         if (stamp_[id] == now_) continue;
         stamp_[id] = now_;
-        if (blocks(p, q, segs_[id].a, segs_[id].b)) {
+        if (tags_[id] == skip) continue;
+        if (proper ? crosses(p, q, segs_[id].a, segs_[id].b) : blocks(p, q, segs_[id].a, segs_[id].b)) {
           hit = true;
           return;
         }
@@ -197,6 +216,7 @@ class SegIndex {
   int nx_ = 1, ny_ = 1;
   std::vector<std::vector<int>> cells_;
   std::vector<Seg> segs_;
+  std::vector<int> tags_;
   std::vector<unsigned> stamp_;
   unsigned now_ = 0;
 };
@@ -296,13 +316,26 @@ struct Tip {
   Vec2 e;  // direction from the tip along its only edge
 };
 
-// Is direction d from tip t on the side a join leaving (true) or arriving
-// (false) at it may use? Leaving joins keep counter-clockwise of the tip's
-// edge, arriving ones clockwise, so the two cells at a tip never overlap.
-bool tip_side_ok(const Tip& t, Vec2 d, bool leaving) {
-  double c = cross(t.e, d);
-  if (c == 0) return dot(t.e, d) < 0;
-  return leaving ? c > 0 : c < 0;
+// Around a tip, counter-clockwise from its edge e, come: the cell of the
+// join leaving it (between e and that join), the outside, then the cell of
+// the join arriving at it (between that join and e). So a leaving join must
+// turn less far from e than the arriving one. Fixed margins keep room for
+// the other join whichever is placed first: the offset walk leaves within
+// 27 degrees of e and arrives within 27 degrees before e, so a leaving join
+// stays below 300 degrees and an arriving one above 30.
+constexpr double kLeaveMax = 300 * M_PI / 180, kArriveMin = 30 * M_PI / 180;
+double ccw_from(double from, double to);
+double ang_of(Vec2 d);
+double turn(const Tip& t, Vec2 d) { return ccw_from(ang_of(t.e), ang_of(d)); }
+// other: the arriving join's direction (when leaving) or the leaving one's
+// (when arriving), if already placed; {0,0} if not.
+bool tip_side_ok(const Tip& t, Vec2 d, bool leaving, Vec2 other = {0, 0}) {
+  if (d.x == 0 && d.y == 0) return false;
+  const double a = turn(t, d);
+  if (a == 0) return false;  // along the tip's own edge
+  const bool has_other = !(other.x == 0 && other.y == 0);
+  if (leaving) return a < kLeaveMax && (!has_other || a < turn(t, other));
+  return a > kArriveMin && (!has_other || a > turn(t, other));
 }
 
 struct Contour {
@@ -422,6 +455,11 @@ std::vector<Vec2> offset_walk(const std::vector<Vec2>& nodes) {
       if (o > 0 && o < sweep) pts.push_back({o, {c.x + s[0], c.y + s[1]}});
     }
     std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    // Along a straight run keep only the two points nearest the crack (a
+    // quarter node off it): the walks on the two sides of a channel one node
+    // wide then never share a point.
+    const Vec2 vin = nodes[i - 1] - c, vout = nodes[i + 1] - c;
+    if (cross(vin, vout) == 0 && dot(vin, vout) < 0 && pts.size() > 2) pts = {pts.front(), pts.back()};
     for (const auto& q : pts) push(q.second);
   }
   return w;
@@ -438,6 +476,12 @@ struct LayerBuild {
   std::vector<Tip> tip_edges;            // each tip with its edge's direction
   std::unique_ptr<SegIndex> idx;         // cracks and joins placed so far
   std::vector<std::vector<Vec2>> joins;  // each join's points, tip to tip
+  std::vector<Vec2> leave_dir, arrive_dir;  // per tip: direction of the join leaving / arriving ({0,0}: none yet)
+  // Every sub-walk's raw offset walk (tagged by its join): a join must not
+  // cross another join's walk, so that walk stays free for its own join and
+  // no join wraps around a tip or a stretch of cracks that is not its own.
+  std::unique_ptr<SegIndex> walks;
+  std::vector<std::vector<Vec2>> raw;  // per join: its raw walk
 };
 
 }  // namespace
@@ -495,33 +539,53 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
     st.tips = static_cast<int>(exts.size());
   }
 
-  for (size_t k = 0; k < nl; ++k) {
-    const EncloseLayer& L = in.layers[k];
-    Graph& g = lb[k].g;
-    // Splits of crack pieces (extend mode): crack -> path indices where something ends on it.
-    std::map<int, std::set<int>> extra_cuts;
-    std::vector<std::vector<Node>> ext_paths(exts.size());
-    std::vector<std::set<int>> ext_cuts(exts.size());
-    std::vector<int> border_anchor_nodes;  // filled below
-    if (mode == EncloseMode::Extend) {
-      // Occupancy: node -> (crack or -(ext+2), index); steps as undirected node pairs.
-      std::unordered_map<long long, std::pair<int, int>> occ;
-      std::set<std::pair<long long, long long>> steps;
-      auto step_key = [&](Node a, Node b) {
-        long long x = node_key(a), y = node_key(b);
-        return std::make_pair(std::min(x, y), std::max(x, y));
-      };
-      for (const EncloseCrack& c : L.cracks)
+  // Extensions, tip by tip over all layers at once: a tip is extended only
+  // when its straight run meets the same thing (the same piece of the same
+  // crack, extension or border stretch, in the same order) in every layer,
+  // so the layers keep one topology; otherwise it stays dangling.
+  struct ExtLayer {
+    std::unordered_map<long long, std::pair<int, int>> occ;  // node -> (crack, index) or (-(ext+2), index)
+    std::set<std::pair<long long, long long>> steps;
+    std::map<int, std::set<int>> extra_cuts;  // crack -> path indices where an extension ends on it
+    std::vector<std::vector<Node>> paths;     // per extension (empty: not extended)
+    std::vector<std::set<int>> ext_cuts;      // per extension: indices where a later one ends on it
+    std::vector<double> border_hits;          // perimeter positions of extension ends on the border
+  };
+  std::vector<ExtLayer> ext_layers(nl);
+  auto step_key = [&](Node a, Node b) {
+    long long x = node_key(a), y = node_key(b);
+    return std::make_pair(std::min(x, y), std::max(x, y));
+  };
+  auto perim_of = [&](Node n) {
+    const double x = n.i, y = n.j, w1 = W - 1, h1 = H - 1;
+    if (y == 0) return x;
+    if (x == w1) return w1 + y;
+    if (y == h1) return w1 + h1 + (w1 - x);
+    return 2 * w1 + h1 + (h1 - y);
+  };
+  if (mode == EncloseMode::Extend) {
+    for (size_t k = 0; k < nl; ++k) {
+      ExtLayer& E = ext_layers[k];
+      for (const EncloseCrack& c : in.layers[k].cracks)
         for (size_t i = 0; i < c.path.size(); ++i) {
-          occ.emplace(node_key(c.path[i]), std::make_pair(c.id, static_cast<int>(i)));
-          if (i > 0) steps.insert(step_key(c.path[i - 1], c.path[i]));
+          E.occ.emplace(node_key(c.path[i]), std::make_pair(c.id, static_cast<int>(i)));
+          if (i > 0) E.steps.insert(step_key(c.path[i - 1], c.path[i]));
         }
-      std::map<int, const EncloseCrack*> by_id;
-      for (const EncloseCrack& c : L.cracks) by_id[c.id] = &c;
-      for (size_t x = 0; x < exts.size(); ++x) {
-        const EncloseCrack& c = *by_id.at(exts[x].crack);
-        Node t = exts[x].end ? c.path.back() : c.path.front();
-        std::vector<Node>& path = ext_paths[x];
+      E.paths.assign(exts.size(), {});
+      E.ext_cuts.assign(exts.size(), {});
+    }
+    for (size_t x = 0; x < exts.size(); ++x) {
+      std::vector<std::vector<Node>> cand(nl);
+      std::vector<std::array<long long, 4>> target(nl);
+      for (size_t k = 0; k < nl; ++k) {
+        ExtLayer& E = ext_layers[k];
+        const EncloseLayer& L = in.layers[k];
+        const EncloseCrack* c = nullptr;
+        size_t ci = 0;
+        for (size_t q = 0; q < L.cracks.size(); ++q)
+          if (L.cracks[q].id == exts[x].crack) c = &L.cracks[q], ci = q;
+        Node t = exts[x].end ? c->path.back() : c->path.front();
+        std::vector<Node>& path = cand[k];
         path.push_back(t);
         const int d = exts[x].dir;
         Node prev = t;
@@ -529,29 +593,84 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
           Node q{prev.i + DI[d], prev.j + DJ[d]};
           if (DI[d] != 0 && DJ[d] != 0) {
             Node c1{prev.i + DI[d], prev.j}, c2{prev.i, prev.j + DJ[d]};
-            if (steps.count(step_key(c1, c2))) {
+            if (E.steps.count(step_key(c1, c2))) {
               // Would cross a diagonal step: end on one of its nodes instead.
-              Node r = steps.count(step_key(prev, c1)) ? c2 : c1;
-              path.push_back(r);
+              path.push_back(E.steps.count(step_key(prev, c1)) ? c2 : c1);
               break;
             }
           }
           path.push_back(q);
-          if (occ.count(node_key(q)) || on_border(q)) break;
+          if (E.occ.count(node_key(q)) || on_border(q)) break;
           prev = q;
         }
+        (void)ci;
+        // What it met, independent of the layer's geometry.
         Node hit = path.back();
-        auto it = occ.find(node_key(hit));
-        if (it != occ.end()) {
-          if (it->second.first >= 0)
-            extra_cuts[it->second.first].insert(it->second.second);
-          else
-            ext_cuts[-(it->second.first + 2)].insert(it->second.second);
+        auto it = E.occ.find(node_key(hit));
+        if (it != E.occ.end() && it->second.first >= 0) {
+          const int hc = it->second.first, idx = it->second.second;
+          size_t hci = 0;
+          for (size_t q = 0; q < L.cracks.size(); ++q)
+            if (L.cracks[q].id == hc) hci = q;
+          const auto& cuts = topo[k].cuts[hci];
+          long long piece = std::upper_bound(cuts.begin(), cuts.end(), idx) - cuts.begin() - 1;
+          bool at_node = std::binary_search(cuts.begin(), cuts.end(), idx);
+          long long rank = 0;
+          for (int e : E.extra_cuts[hc])
+            if (e < idx && e > cuts[piece]) ++rank;
+          target[k] = {at_node ? 1 : 0, hc, piece, at_node ? -1 : rank};
+        } else if (it != E.occ.end()) {
+          const int hx = -(it->second.first + 2), idx = it->second.second;
+          long long rank = 0;
+          for (int e : E.ext_cuts[hx]) rank += e < idx;
+          target[k] = {2, hx, rank, 0};
+        } else {
+          // The border: between which of the fixed anchors (corners, crack ends, earlier hits)?
+          double pos = perim_of(hit);
+          long long before = 0;
+          for (const EncloseCrack& cc : L.cracks)
+            for (Node n : {cc.path.front(), cc.path.back()})
+              if (on_border(n) && perim_of(n) < pos) ++before;
+          for (double b : E.border_hits) before += b < pos;
+          const double w1 = W - 1, h1 = H - 1;
+          long long side = pos < w1 ? 0 : pos < w1 + h1 ? 1 : pos < 2 * w1 + h1 ? 2 : 3;
+          target[k] = {3, side, before, 0};
         }
-        for (size_t i = 1; i + 1 < path.size(); ++i) occ.emplace(node_key(path[i]), std::make_pair(-static_cast<int>(x) - 2, static_cast<int>(i)));
-        for (size_t i = 1; i < path.size(); ++i) steps.insert(step_key(path[i - 1], path[i]));
+      }
+      bool same = true;
+      for (size_t k = 1; k < nl; ++k) same &= target[k] == target[0];
+      if (!same) {
+        ++st.tips_dangling;
+        continue;
+      }
+      for (size_t k = 0; k < nl; ++k) {
+        ExtLayer& E = ext_layers[k];
+        const auto& path = cand[k];
+        Node hit = path.back();
+        auto it = E.occ.find(node_key(hit));
+        if (it != E.occ.end()) {
+          if (it->second.first >= 0) E.extra_cuts[it->second.first].insert(it->second.second);
+          else E.ext_cuts[-(it->second.first + 2)].insert(it->second.second);
+        } else {
+          E.border_hits.push_back(perim_of(hit));
+        }
+        for (size_t i = 1; i + 1 < path.size(); ++i)
+          E.occ.emplace(node_key(path[i]), std::make_pair(-static_cast<int>(x) - 2, static_cast<int>(i)));
+        for (size_t i = 1; i < path.size(); ++i) E.steps.insert(step_key(path[i - 1], path[i]));
+        E.paths[x] = path;
       }
     }
+  } else {
+    for (auto& E : ext_layers) E.paths.assign(exts.size(), {}), E.ext_cuts.assign(exts.size(), {});
+  }
+
+  for (size_t k = 0; k < nl; ++k) {
+    const EncloseLayer& L = in.layers[k];
+    Graph& g = lb[k].g;
+    // Splits of crack pieces (extend mode): crack -> path indices where something ends on it.
+    std::map<int, std::set<int>>& extra_cuts = ext_layers[k].extra_cuts;
+    std::vector<std::vector<Node>>& ext_paths = ext_layers[k].paths;
+    std::vector<std::set<int>>& ext_cuts = ext_layers[k].ext_cuts;
     // Crack pieces.
     for (size_t ci = 0; ci < L.cracks.size(); ++ci) {
       const EncloseCrack& c = L.cracks[ci];
@@ -572,6 +691,7 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
     }
     for (size_t x = 0; x < exts.size(); ++x) {
       const auto& path = ext_paths[x];
+      if (path.empty()) continue;  // left dangling: the layers disagree on what it would meet
       int sub = 0, s = 0;
       for (int cut : ext_cuts[x]) {
         add_path(g, path, s, cut, Key{kExtension, exts[x].crack, exts[x].end, sub++});
@@ -605,7 +725,8 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
         code.emplace(std::make_pair(double(c.path.back().i), double(c.path.back().j)), 5 + 2 * c.id);
       }
       for (size_t x = 0; x < exts.size(); ++x)
-        code.emplace(std::make_pair(double(ext_paths[x].back().i), double(ext_paths[x].back().j)), 1000000 + static_cast<int>(x));
+        if (!ext_paths[x].empty())
+          code.emplace(std::make_pair(double(ext_paths[x].back().i), double(ext_paths[x].back().j)), 1000000 + static_cast<int>(x));
       for (size_t i = 0; i < on.size(); ++i) {
         Vec2 a = on[i].second, b = on[(i + 1) % on.size()].second;
         auto it = code.find({a.x, a.y});
@@ -638,6 +759,18 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
   if (mode == EncloseMode::Clockwise) {
     const size_t nt = lb[0].tips.size();
     st.tips = static_cast<int>(nt);
+    for (auto& b : lb) {
+      b.leave_dir.assign(nt, {0, 0});
+      b.arrive_dir.assign(nt, {0, 0});
+      double x0 = 0, y0 = 0, x1 = W - 1.0, y1 = H - 1.0;
+      for (const Vec2& q : b.g.v) x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+      b.walks = std::make_unique<SegIndex>(x0, y0, x1, y1);
+      for (size_t t = 0; t < nt; ++t) {
+        b.raw.push_back(offset_walk(sub_walk(b.contour, b.m, t)));
+        const auto& w = b.raw.back();
+        for (size_t i = 0; i + 1 < w.size(); ++i) b.walks->add({w[i], w[i + 1]}, static_cast<int>(t));
+      }
+    }
     std::vector<size_t> all(nl);
     for (size_t k = 0; k < nl; ++k) all[k] = k;
     for (size_t t = 0; t < nt; ++t) {
@@ -648,9 +781,16 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
         for (size_t k : ls) {
           const Tip& ta = lb[k].tip_edges[t];
           const Tip& tb = lb[k].tip_edges[(t + 1) % nt];
-          if (first && !tip_side_ok(ta, b - a, true)) return false;
-          if (last && !tip_side_ok(tb, a - b, false)) return false;
+          if (first && !tip_side_ok(ta, b - a, true, lb[k].arrive_dir[t])) return false;
+          if (last) {
+            Vec2 other = nt == 1 ? (sofar.size() >= 2 ? sofar[1] - sofar[0] : Vec2{0, 0})
+                                 : (t + 1 == nt ? lb[k].leave_dir[0] : Vec2{0, 0});
+            if (!tip_side_ok(tb, a - b, false, other)) return false;
+          }
           if (lb[k].idx->hits(a, b)) return false;
+          // Other joins' walks may be touched (two walks share the points of
+          // a one-node gap between cracks) but not crossed.
+          if (lb[k].walks->hits(a, b, static_cast<int>(t), true)) return false;
         }
         for (size_t j = 0; j + 1 < sofar.size(); ++j) {
           bool adjacent = j + 2 == sofar.size();
@@ -665,23 +805,57 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
       };
       // The offset walk along layer kw's contour, pulled taut against the layers ls.
       auto route = [&](size_t kw, const std::vector<size_t>& ls, std::vector<Vec2>& res) {
-        std::vector<Vec2> w = offset_walk(sub_walk(lb[kw].contour, lb[kw].m, t));
+        const std::vector<Vec2>& w = lb[kw].raw[t];
         const size_t last = w.size() - 1;
         res.assign(1, w[0]);
         size_t i = 0;
-        auto ok = [&](size_t a, size_t b) { return seg_ok(ls, w[a], w[b], a == 0, b == last, res); };
-        while (i < last) {
-          size_t best = 0;
-          if (ok(i, last)) {
-            best = last;
-          } else {
-            for (size_t s = 1; i + s <= last; s *= 2) {
-              if (ok(i, i + s)) best = i + s;
-              else if (s > 1) break;
-            }
-            while (best > 0 && best < last && ok(i, best + 1)) ++best;  // creep on while visible
+        // A shortcut must not cross the rest of the walk either, or the walk
+        // would have to cross back over it later.
+        auto ok = [&](size_t a, size_t b) {
+          if (!seg_ok(ls, w[a], w[b], a == 0, b == last, res)) return false;
+          const double bx0 = std::min(w[a].x, w[b].x), bx1 = std::max(w[a].x, w[b].x);
+          const double by0 = std::min(w[a].y, w[b].y), by1 = std::max(w[a].y, w[b].y);
+          for (size_t q = b; q < last; ++q) {
+            const Vec2 u = w[q], v = w[q + 1];
+            if (std::max(u.x, v.x) < bx0 || std::min(u.x, v.x) > bx1 || std::max(u.y, v.y) < by0 ||
+                std::min(u.y, v.y) > by1)
+              continue;
+            bool touch_ok = q == b || (nt == 1 && a == 0 && q + 1 == last);
+            if (touch_ok ? blocks(w[a], w[b], u, v) : cells::segments_intersect(w[a], w[b], u, v)) return false;
           }
-          if (best == 0) return false;
+          return true;
+        };
+        while (i < last) {
+          // The farthest raw point visible from here (a narrow channel's far
+          // side is reached across its mouth, not by walking in and out).
+          size_t best = 0;
+          for (size_t j = last; j > i; --j)
+            if (ok(i, j)) {
+              best = j;
+              break;
+            }
+          if (best == 0) {
+            if (std::getenv("CRACKENCLOSE_DEBUG")) {
+              std::fprintf(stderr, "route fail at %zu/%zu: (%g,%g)->(%g,%g) first=%d last=%d\n", i, last, w[i].x, w[i].y,
+                           w[i + 1].x, w[i + 1].y, int(i == 0), int(i + 1 == last));
+              for (size_t k : ls) {
+                const Tip& ta = lb[k].tip_edges[t];
+                const Tip& tb = lb[k].tip_edges[(t + 1) % nt];
+                std::fprintf(stderr, " layer %zu: hits=%d sideA=%d sideB=%d tipA e=(%g,%g) tipB e=(%g,%g)\n", k,
+                             int(lb[k].idx->hits(w[i], w[i + 1])), int(tip_side_ok(ta, w[i + 1] - w[i], true, lb[k].arrive_dir[t])),
+                             int(tip_side_ok(tb, w[i] - w[i + 1], false)), ta.e.x, ta.e.y, tb.e.x, tb.e.y);
+                int wh = lb[k].idx->which(w[i], w[i + 1]);
+                if (wh >= 0)
+                  std::fprintf(stderr, "  blocked by segment %d (%g,%g)-(%g,%g)\n", wh, lb[k].idx->seg(wh).a.x,
+                               lb[k].idx->seg(wh).a.y, lb[k].idx->seg(wh).b.x, lb[k].idx->seg(wh).b.y);
+              }
+              for (size_t q = i > 8 ? i - 8 : 0; q < w.size() && q < i + 8; ++q) std::fprintf(stderr, "(%g,%g) ", w[q].x, w[q].y);
+              std::fprintf(stderr, "\nres:");
+              for (const Vec2& q : res) std::fprintf(stderr, " (%g,%g)", q.x, q.y);
+              std::fprintf(stderr, "\n");
+            }
+            return false;
+          }
           res.push_back(w[best]);
           i = best;
         }
@@ -713,6 +887,8 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
       }
       for (size_t k = 0; k < nl; ++k) {
         const auto& path = paths[k];
+        lb[k].leave_dir[t] = path[1] - path[0];
+        lb[k].arrive_dir[(t + 1) % nt] = path[path.size() - 2] - path.back();
         for (size_t i = 0; i + 1 < path.size(); ++i) {
           lb[k].g.edge(path[i], path[i + 1], Key{kJoin, static_cast<int>(t), -1, -1});
           lb[k].idx->add({path[i], path[i + 1]});

@@ -1,6 +1,7 @@
 // crackenclose's input (crackkit.layers), the stage itself, and its picture.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <unordered_set>
@@ -246,7 +247,21 @@ void run_crackenclose(const EncloseOptions& o) {
     }
   }
   EncloseStats st;
-  Pslg p = enclose(in, mode, file, &st);
+  Pslg p;
+  std::string fell_back;
+  try {
+    p = enclose(in, mode, file, &st);
+  } catch (const Error& e) {
+    if (mode != EncloseMode::Clockwise || o.fallback.empty() || e.code() != Exit::BadInput) throw;
+    EncloseMode fb = parse_enclose_mode(o.fallback);
+    if (!o.quiet)
+      std::fprintf(stderr, "crackenclose: warning: %s; enclosing with --mode %s instead\n", e.message().c_str(),
+                   enclose_mode_name(fb));
+    fell_back = e.what();
+    mode = fb;
+    st = EncloseStats{};
+    p = enclose(in, mode, file, &st);
+  }
   // The texture as seen from the output (paths in outputs are relative to the file that holds them).
   std::string tex_from_input;
   if (!in.texture_path.empty() && o.input != "-") {
@@ -264,13 +279,15 @@ void run_crackenclose(const EncloseOptions& o) {
   else if (o.input != "-")
     src = fs::path(o.input).filename().string();
   extra["source"] = {{"layers", src}, {"sha256", sha256_hex(bytes)}};
-  extra["parameters"] = {{"mode", enclose_mode_name(mode)}};
+  extra["parameters"] = {{"mode", o.mode}, {"fallback", o.fallback.empty() ? Json(nullptr) : Json(o.fallback)}};
+  if (!fell_back.empty()) extra["fallback_reason"] = fell_back;
   Json sj;
   sj["tips"] = st.tips;
   sj["joins_straight"] = st.joins_straight;
   sj["joins_routed"] = st.joins_routed;
   sj["joins_shared"] = st.joins_shared;
   sj["merged_steps"] = st.merged_steps;
+  sj["tips_dangling"] = st.tips_dangling;
   size_t edges = 0;
   for (const PslgLayer& L : p.layers) edges += L.edges.size();
   sj["edges"] = static_cast<long long>(edges);

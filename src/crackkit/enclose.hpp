@@ -63,6 +63,7 @@ struct EncloseStats {
   int joins_routed = 0;    // joins routed around cracks (report figure 4.4's flaw, avoided)
   int joins_shared = 0;    // joins with the same geometry in every layer (of straight + routed)
   int merged_steps = 0;    // grid steps merged into longer collinear segments
+  int tips_dangling = 0;   // extend: tips left dangling, their runs meeting different things in different layers
 };
 
 // The PSLG of every layer; the same chains (hence cells) in every layer.
@@ -72,6 +73,11 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
 
 struct EncloseOptions {
   std::string input, output, mode = "clockwise", debug_png;
+  // When clockwise cannot join every pair of tips (a join boxed in by the
+  // cracks and the other joins), use this mode instead ("" = fail), with a
+  // warning; the PSLG records both.
+  std::string fallback;
+  bool quiet = false;
 };
 void run_crackenclose(const EncloseOptions& o);
 

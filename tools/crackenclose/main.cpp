@@ -16,6 +16,13 @@ int main(int argc, char** argv) {
                  "next crack or the boundary")
       ->check(CLI::IsMember({"clockwise", "rect", "extend"}))
       ->capture_default_str();
+  app.add_option("--fallback", o.fallback,
+                 "With clockwise: the mode to use, with a warning, when a join cannot be routed (rect or extend; "
+                 "default: fail)")
+      ->check(CLI::IsMember({"rect", "extend"}));
   app.add_option("--debug-png", o.debug_png, "Also draw every layer's graph (over the texture) into this PNG");
-  return tool.run(argc, argv, [&] { crackkit::run_crackenclose(o); });
+  return tool.run(argc, argv, [&] {
+    o.quiet = tool.quiet();
+    crackkit::run_crackenclose(o);
+  });
 }

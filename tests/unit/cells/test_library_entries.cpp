@@ -1,0 +1,134 @@
+// The geometry contracts (DESIGN.md §4) on library-like entries made in the
+// test from the bundled textures: crackgrow and cracklayer (built binaries)
+// grow and layer each pattern; enclose, volumize and loft run in-process.
+// On every entry: PSLG planar; cell areas sum to the enclosed area; every
+// chain borders two cells or a cell and the outside; every volume closed,
+// consistently oriented and positive; shared walls identical with opposite
+// orientation; volumes sum to enclosed area x depth where the enclosure's
+// walls are vertical (rect, extend, and clockwise joins shared by all layers).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "cells_check.hpp"
+#include "crackkit/enclose.hpp"
+#include "crackkit/error.hpp"
+#include "crackkit/pattern.hpp"
+
+using namespace crackkit;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path scratch() {
+  fs::path d = fs::temp_directory_path() / ("crackkit_cells_lib_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+std::string bin(const std::string& tool) { return std::string(CRACKKIT_BIN_DIR) + "/" + tool; }
+
+// Grows and layers one pattern; returns LAYERS.json's path ("" if the tools are missing).
+std::string grow_and_layer(const std::string& texture, const std::string& material, double u, double v, int layers) {
+  fs::path d = scratch();
+  char name[160];
+  std::snprintf(name, sizeof name, "%s_%s_%g_%g_%d", texture.c_str(), material.c_str(), u, v, layers);
+  fs::path grow = d / (std::string(name) + ".grow.json"), lay = d / (std::string(name) + ".layers.json");
+  std::string tex = std::string(CRACKKIT_SOURCE_DIR) + "/data/textures/" + texture + ".png";
+  char impact[64];
+  std::snprintf(impact, sizeof impact, "%g,%g", u, v);
+  std::string cmd = bin("crackgrow") + " -q " + tex + " -o " + grow.string() + " --impact " + impact +
+                    " --material " + material + " && " + bin("cracklayer") + " -q " + grow.string() + " -o " +
+                    lay.string() + " --layers " + std::to_string(layers);
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return lay.string();
+}
+
+int g_fallbacks = 0, g_entries = 0;
+
+struct Entry {
+  std::string texture, material;
+  double u, v;
+  EncloseMode mode;
+  int layers = 4;
+};
+
+void check_entry(const Entry& e, int* vertical) {
+  const std::string what = e.texture + "/" + e.material + " at " + std::to_string(e.u) + "," + std::to_string(e.v) +
+                           " " + enclose_mode_name(e.mode);
+  std::string lay = grow_and_layer(e.texture, e.material, e.u, e.v, e.layers);
+  LayersInput in = read_layers_input(lay);
+  Pslg p;
+  EncloseMode mode = e.mode;
+  try {
+    p = enclose(in, mode, lay);
+  } catch (const Error& err) {
+    // What `make lib` does (crackenclose --fallback extend): counted, and few.
+    ASSERT_EQ(mode, EncloseMode::Clockwise) << what << ": " << err.message();
+    ++g_fallbacks;
+    std::printf("fallback to extend: %s: %s\n", what.c_str(), err.message().c_str());
+    mode = EncloseMode::Extend;
+    p = enclose(in, mode, lay);
+  }
+  ++g_entries;
+  cells_check::pslg_planar(p, what);
+  CellsDoc d = volumize(p, "pslg.json");
+  cells_check::cells_tile(d, what);
+  EXPECT_TRUE(d.layers[0].outside_dangling.empty() || mode != EncloseMode::Clockwise) << what;
+  LoftedPattern lp = loft_cells(d, "cells.json");
+  auto s = cells_check::loft_valid(lp, what);
+  EXPECT_GT(d.cells.size(), mode == EncloseMode::Rect ? 0u : 1u) << what;
+  if (cells_check::outer_walls_vertical(d)) {
+    ++*vertical;
+    const double enclosed = d.layers[0].enclosed_area * lp.scale * lp.scale;
+    EXPECT_NEAR(s.total, enclosed * d.depth, 1e-9 * s.total) << what;
+  } else {
+    // Sloped outer walls: the volume lies between the smallest and largest
+    // layer area times the depth.
+    double lo = 1e300, hi = 0;
+    for (const CellsLayer& L : d.layers) lo = std::min(lo, L.enclosed_area), hi = std::max(hi, L.enclosed_area);
+    const double k = lp.scale * lp.scale * d.depth;
+    EXPECT_GE(s.total, lo * k * (1 - 1e-9)) << what;
+    EXPECT_LE(s.total, hi * k * (1 + 1e-9)) << what;
+  }
+  if (mode == EncloseMode::Rect || mode == EncloseMode::Extend) {
+    EXPECT_EQ(d.layers[0].enclosed_area, (in.w - 1.0) * (in.h - 1.0)) << what;
+  }
+}
+}  // namespace
+
+// Every bundled texture at the centre and one quadrant centre (report §4.4.1), glass, clockwise.
+TEST(LibraryEntries, EveryTextureClockwise) {
+  g_fallbacks = 0;
+  int vertical = 0, n = 0;
+  for (const char* t : {"fig35", "radial", "flat2", "plate", "glassy", "bowl", "fbm", "wood", "fbm16"})
+    for (auto uv : {std::array<double, 2>{0.5, 0.5}, std::array<double, 2>{0.25, 0.75}}) {
+      check_entry({t, "glass", uv[0], uv[1], EncloseMode::Clockwise}, &vertical);
+      ++n;
+    }
+  std::printf("%d of %d entries have vertical outer walls, %d fell back to extend\n", vertical, n, g_fallbacks);
+  EXPECT_LE(g_fallbacks * 8, n);  // clockwise gives up on few entries
+}
+
+
+// The four other materials, all five impacts, on fig 3.5's texture.
+TEST(LibraryEntries, MaterialsAndImpactsOnFig35) {
+  g_fallbacks = 0;
+  int vertical = 0;
+  for (const char* m : {"ceramic", "stone", "wood"})
+    for (auto uv : {std::array<double, 2>{0.5, 0.5}, std::array<double, 2>{0.25, 0.25}, std::array<double, 2>{0.75, 0.25},
+                    std::array<double, 2>{0.25, 0.75}, std::array<double, 2>{0.75, 0.75}})
+      check_entry({"fig35", m, uv[0], uv[1], EncloseMode::Clockwise}, &vertical);
+  EXPECT_LE(g_fallbacks * 8, 15);
+}
+
+// The other two modes, and one-layer patterns (straight walls).
+TEST(LibraryEntries, RectExtendAndOneLayer) {
+  int vertical = 0;
+  for (const char* t : {"fig35", "radial", "wood"}) {
+    check_entry({t, "glass", 0.5, 0.5, EncloseMode::Rect}, &vertical);
+    check_entry({t, "glass", 0.75, 0.25, EncloseMode::Extend}, &vertical);
+    check_entry({t, "glass", 0.5, 0.5, EncloseMode::Clockwise, 1}, &vertical);
+  }
+  EXPECT_GE(vertical, 6);  // rect and extend always
+}
