@@ -197,6 +197,14 @@ SceneObject load_scene_object(const std::string& path) {
     o.kind = SceneKind::Flat;
     collect_lines(doc, 0.0, 0, o.lines);
     if (o.lines.empty()) fail_input(path, format + " file with nothing to draw");
+    // The grid's outline, for where the cracks sit on the texture.
+    if (doc.contains("grid") && doc["grid"].is_array() && doc["grid"].size() == 2 && doc["grid"][0].is_number() &&
+        doc["grid"][1].is_number()) {
+      double w = doc["grid"][0].get<double>() - 1, h = doc["grid"][1].get<double>() - 1;
+      const std::array<float, 3> grey{0.45f, 0.47f, 0.5f};
+      Vec3 c[4] = {{0, 0, 0}, {w, 0, 0}, {w, -h, 0}, {0, -h, 0}};
+      for (int k = 0; k < 4; ++k) o.lines.push_back({c[k], c[(k + 1) % 4], grey});
+    }
     o.summary = o.name + ": " + format + ", " + std::to_string(o.lines.size()) + " segments";
     return o;
   }

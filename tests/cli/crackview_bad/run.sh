@@ -14,6 +14,10 @@ xvfb-run -a -s "-screen 0 1280x720x24" crackview --size 10x10 --screenshot out.p
 echo "bad size: exit $?"
 sed -n 's/^crackview: error: //p' err.txt
 make_slab slab.obj
+# In a window a bad file opens nothing, says why, and the window stays usable
+# (here: it renders its frames and exits 0).
+xvfb-run -a -s "-screen 0 1280x720x24" sh -c 'crackview missing.obj slab.obj --frames 5; echo $? >.rc' 2>err.txt
+echo "window with a missing file: exit $(cat .rc) $(grep -c 'crackview: error: missing.obj: cannot open' err.txt) error line(s)"
 shot slab.obj --library missing.json --screenshot out.png 2>err.txt
 echo "missing library: exit $?"
 [ -e out.png ] && echo "  out.png was written"

@@ -17,3 +17,12 @@ echo "pieces move: $(differ p0.png p1.png)"
 echo "manifest opens the same pieces: $(differ p1.png m1.png)"
 shot slab.obj lib/pattern.json --object 1 --screenshot second.png || echo "two files failed"
 echo "--object 1 shows the pattern: $(differ pattern.png second.png)"
+# A stage file is drawn flat: crack paths as lines (grow.json written here).
+cat >grow.json <<'JSON'
+{"format": "crackkit.grow", "version": 1, "generator": "hand 1", "grid": [33, 33],
+ "cracks": [{"id": 0, "path": [[16, 16], [17, 15], [18, 14], [20, 12], [24, 8]]},
+            {"id": 1, "path": [[16, 16], [15, 17], [12, 22], [8, 28]]}]}
+JSON
+shot grow.json --screenshot grow.png -v 2>log.txt || { echo "grow failed"; cat log.txt; }
+grep -o 'grow.json: crackkit.grow, [0-9]* segments' log.txt
+echo "flat view differs from the pattern view: $(differ grow.png pattern.png)"

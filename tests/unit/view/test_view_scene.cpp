@@ -84,6 +84,12 @@ TEST(ViewScene, LoadsByKindAndRefusesTheRest) {
   EXPECT_EQ(g.kind, SceneKind::Flat);
   ASSERT_EQ(g.lines.size(), 3u);
   EXPECT_EQ(g.lines[0].b.y, -1.0);  // rows grow downward in grid space, up on screen
+  put(d / "grow2.json", R"({"format": "crackkit.grow", "version": 1, "generator": "hand 1", "grid": [9, 5],
+    "cracks": [{"id": 0, "path": [[0, 0], [1, 1]]}]})");
+  SceneObject g2 = load_scene_object((d / "grow2.json").string());
+  ASSERT_EQ(g2.lines.size(), 1u + 4u);  // the path and the grid's outline
+  EXPECT_EQ(g2.bounds().hi.x, 8.0);
+  EXPECT_EQ(g2.bounds().lo.y, -4.0);
 
   put(d / "odd.json", R"({"format": "crackkit.material", "version": 1})");
   EXPECT_EQ(error_of((d / "odd.json").string()),
