@@ -154,9 +154,17 @@ void append_welded(const crackkit::Mesh& m, const std::vector<std::array<float, 
   std::unordered_map<VertexKey, uint32_t, VertexKeyHash> slot;
   slot.reserve(m.positions.size() * 2);
   bool smooth = m.has_normals();
+  // Most corners repeat a vertex index already seen with the same colour:
+  // those skip the hash (the weld by value runs once per distinct index).
+  std::vector<int> seen_colour(m.positions.size(), -1);
+  std::vector<uint32_t> seen_slot(m.positions.size(), 0);
   for (size_t t = 0; t < m.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
       uint32_t vi = m.triangles[t][k];
+      if (seen_colour[vi] == tri_colour[t]) {
+        idx.push_back(seen_slot[vi]);
+        continue;
+      }
       Vertex x;
       const auto& p = m.positions[vi];
       x.p[0] = float(p.x), x.p[1] = float(p.y), x.p[2] = float(p.z);
@@ -174,6 +182,8 @@ void append_welded(const crackkit::Mesh& m, const std::vector<std::array<float, 
       auto [it, fresh] = slot.emplace(key, static_cast<uint32_t>(verts.size()));
       if (fresh) verts.push_back(x);
       idx.push_back(it->second);
+      seen_colour[vi] = tri_colour[t];
+      seen_slot[vi] = it->second;
     }
 }
 
