@@ -101,7 +101,7 @@ void run_cracklayer(const LayerOptions& o) {
     int side = std::max(doc.w, doc.h);
     int target = std::max(160, 1024 / cols);
     // Each panel: the layer's mip level, layer 0 faint beneath, the layer on top.
-    int scale = std::max(1, target / side);
+    int scale = std::max(1, static_cast<int>(std::lround(static_cast<double>(target) / side)));
     int pw = doc.w * scale, ph = doc.h * scale;
     Canvas all(cols * pw + (cols - 1) * 4, rows * ph + (rows - 1) * 4, {0.1f, 0.1f, 0.1f});
     for (int k = 0; k < n; ++k) {

@@ -383,3 +383,33 @@ TEST(Grow, RootLimits) {
   EXPECT_EQ(e.first, "--roots 30: the rim of this crushed disc holds at most 10 roots");
   for (int n = 1; n <= 8; ++n) expect_valid(grow_on(g, "glass", 3, 1.0, n).cracks, 101, 101, std::to_string(n) + " roots");
 }
+
+// check_cracks catches every way two cracks can cross or a path can go wrong.
+TEST(Grow, CheckCracksFindsCrossings) {
+  auto crack = [](int id, std::vector<GridPt> p) {
+    Crack c;
+    c.id = id;
+    c.path = std::move(p);
+    return c;
+  };
+  // Two diagonals of one square cross without sharing a node.
+  EXPECT_EQ(check_cracks({crack(0, {{1, 1}, {2, 2}}), crack(1, {{2, 1}, {1, 2}})}, 5, 5),
+            "crack 1: step [2,1]-[1,2] crosses another diagonal step");
+  // Both pass through the same node in their middles.
+  EXPECT_EQ(check_cracks({crack(0, {{0, 2}, {2, 2}, {4, 2}}), crack(1, {{2, 0}, {2, 2}, {2, 4}})}, 5, 5),
+            "crack 0: nodes [0,2] and [2,2] are not 8-neighbours");
+  EXPECT_EQ(check_cracks({crack(0, {{1, 2}, {2, 2}, {3, 2}}), crack(1, {{2, 1}, {2, 2}, {2, 3}})}, 5, 5),
+            "crack 1: crosses crack 0 at node [2,2]");
+  // The same edge twice.
+  EXPECT_EQ(check_cracks({crack(0, {{1, 1}, {2, 1}, {3, 1}}), crack(1, {{1, 1}, {2, 1}})}, 5, 5),
+            "crack 1: edge [1,1]-[2,1] is used twice");
+  // A path that revisits a node, one off the grid, one too short.
+  EXPECT_EQ(check_cracks({crack(0, {{1, 1}, {2, 1}, {2, 2}, {1, 1}})}, 5, 5), "crack 0: revisits node [1,1]");
+  EXPECT_EQ(check_cracks({crack(0, {{4, 1}, {5, 1}})}, 5, 5), "crack 0: node [5,1] is outside the grid");
+  EXPECT_EQ(check_cracks({crack(0, {{1, 1}})}, 5, 5), "crack 0: path has fewer than 2 nodes");
+  // Meeting at an end is how junctions and branches look: fine.
+  EXPECT_EQ(check_cracks({crack(0, {{1, 2}, {2, 2}, {3, 2}}), crack(1, {{2, 0}, {2, 1}, {2, 2}}),
+                          crack(2, {{2, 2}, {2, 3}, {2, 4}})},
+                         5, 5),
+            "");
+}
