@@ -755,14 +755,11 @@ void Viewer::run() {
     if (headless_) screenshot();
     return;
   }
-  while (!glfwWindowShouldClose(win_)) {
+  for (long rendered = 0; !glfwWindowShouldClose(win_);) {
     glfwPollEvents();
     one_frame(false);
     glfwSwapBuffers(win_);
-    if (opt_.frames > 0 && fps_frames_ + 0 >= 0) {
-      static int rendered = 0;
-      if (++rendered >= opt_.frames) break;
-    }
+    if (opt_.frames > 0 && ++rendered >= opt_.frames) break;
   }
 }
 
