@@ -48,7 +48,7 @@ std::vector<Material> builtins() {
     m.meander = 0.18;
     m.steer = 0.3;
     m.lookahead = 0.5;
-    m.farsight = 0.5;
+    m.farsight = 0.7;
     m.farsight_distance = 0.03;
     m.repel = 0.3;
     m.branch_rate = 3.5;
