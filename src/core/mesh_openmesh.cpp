@@ -10,7 +10,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <iostream>
 #include <mutex>
 #include <sstream>
 
@@ -115,8 +114,7 @@ class SoupImporter : public OpenMesh::IO::BaseImporter {
   bool valid(VertexHandle vh) const { return vh.idx() >= 0 && static_cast<size_t>(vh.idx()) < pos.size(); }
 };
 
-// OpenMesh reports through global streams; silence them once, and catch what
-// omerr says while we read so a failure can quote it.
+// OpenMesh's readers and its global streams are not thread-safe.
 std::mutex& om_mutex() {
   static std::mutex m;
   return m;
@@ -220,36 +218,27 @@ std::vector<NamedMesh> read_openmesh(const std::string& path, const std::string&
   std::string why;
   {
     std::lock_guard<std::mutex> lock(om_mutex());
-    // Connected once: OpenMesh's multiplexer does not free a target on
-    // disconnect. Its text is cleared before and collected after each read.
-    static std::ostringstream errors;
+    // OpenMesh's streams would print on stdout/stderr, which are the tools'
+    // data and diagnostics: silence them. (Re-routing omerr into a buffer
+    // needs disconnecting std::cerr, which leaks inside OpenMesh.)
     static bool once = [] {
       omlog().disable();
       omout().disable();
-      omerr().disconnect(std::cerr);  // our message quotes it instead
-      omerr().connect(errors);
+      omerr().disable();
       return true;
     }();
     (void)once;
-    errors.str("");
     OpenMesh::IO::Options opt;
     opt += OpenMesh::IO::Options::VertexNormal;
     opt += OpenMesh::IO::Options::VertexTexCoord;
     try {
       ok = OpenMesh::IO::IOManager().read(path, imp, opt);
     } catch (const std::exception& e) {
-      errors << e.what() << "\n";
+      why = std::string(": ") + e.what();
       ok = false;
     }
-    omerr().flush();
-    why = errors.str();
   }
-  if (!ok) {
-    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
-    for (char& c : why)
-      if (c == '\n') c = ';';
-    fail_input(path, "not a readable " + ext + " file (OpenMesh: " + (why.empty() ? "parse failed" : why) + ")");
-  }
+  if (!ok) fail_input(path, "not a readable " + ext + " file (OpenMesh could not parse it" + why + ")");
   if (imp.bad_index != -2)
     fail_input(path, "index " + std::to_string(imp.bad_index) + " out of range (file has " +
                          std::to_string(imp.pos.size()) + " vertices)");
