@@ -139,7 +139,8 @@ struct Seg {
 
 // Do segments pq and ab meet anywhere but at one shared end point (and not
 // along a collinear overlap)?
-bool blocks(Vec2 p, Vec2 q, Vec2 a, Vec2 b) {
+// With `touch`: the shared end point must also be one of these points.
+bool blocks(Vec2 p, Vec2 q, Vec2 a, Vec2 b, const std::set<std::pair<double, double>>* touch = nullptr) {
   if (!cells::segments_intersect(p, q, a, b)) return false;
   auto same = [](Vec2 x, Vec2 y) { return x.x == y.x && x.y == y.y; };
   Vec2 shared, u, w;
@@ -148,6 +149,7 @@ bool blocks(Vec2 p, Vec2 q, Vec2 a, Vec2 b) {
   else if (same(q, a)) shared = q, u = p, w = b;
   else if (same(q, b)) shared = q, u = p, w = a;
   else return true;
+  if (touch && !touch->count({shared.x, shared.y})) return true;
   if (cells::orientation(shared, u, w) != 0) return false;
   return dot(u - shared, w - shared) > 0;  // collinear: overlapping if they leave the shared point together
 }
@@ -181,6 +183,8 @@ class SegIndex {
     return -1;
   }
   Seg seg(int i) const { return segs_[i]; }
+  // Points where a segment may end on a stored one (the tips); others block.
+  void touch_only_at(const std::set<std::pair<double, double>>* pts) { touch_ = pts; }
   // Any stored segment (whose tag is not `skip`) that blocks pq (with
   // `proper`: that pq crosses at a point inside both)?
   bool hits(Vec2 p, Vec2 q, int skip = -2, bool proper = false) {
@@ -192,7 +196,7 @@ class SegIndex {
         if (stamp_[id] == now_) continue;
         stamp_[id] = now_;
         if (tags_[id] == skip) continue;
-        if (proper ? crosses(p, q, segs_[id].a, segs_[id].b) : blocks(p, q, segs_[id].a, segs_[id].b)) {
+        if (proper ? crosses(p, q, segs_[id].a, segs_[id].b) : blocks(p, q, segs_[id].a, segs_[id].b, touch_)) {
           hit = true;
           return;
         }
@@ -218,6 +222,7 @@ class SegIndex {
   std::vector<Seg> segs_;
   std::vector<int> tags_;
   std::vector<unsigned> stamp_;
+  const std::set<std::pair<double, double>>* touch_ = nullptr;
   unsigned now_ = 0;
 };
 
@@ -475,6 +480,7 @@ struct LayerBuild {
   std::vector<Vec2> tips;                // in join order
   std::vector<Tip> tip_edges;            // each tip with its edge's direction
   std::unique_ptr<SegIndex> idx;         // cracks and joins placed so far
+  std::set<std::pair<double, double>> tip_set;
   std::vector<std::vector<Vec2>> joins;  // each join's points, tip to tip
   std::vector<Vec2> leave_dir, arrive_dir;  // per tip: direction of the join leaving / arriving ({0,0}: none yet)
   // Every sub-walk's raw offset walk (tagged by its join): a join must not
@@ -752,6 +758,8 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
       double x0 = 0, y0 = 0, x1 = W - 1.0, y1 = H - 1.0;
       for (const Vec2& q : g.v) x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
       b.idx = std::make_unique<SegIndex>(x0, y0, x1, y1);
+      for (const Vec2& tp : b.tips) b.tip_set.insert({tp.x, tp.y});
+      b.idx->touch_only_at(&b.tip_set);
       for (const auto& e : g.e) b.idx->add({g.v[e.a], g.v[e.b]});
     }
   }
