@@ -31,6 +31,7 @@ obj("two_components.obj", V + [(x + 5, y, z) for x, y, z in V], F + [(a + 8, b +
 obj("huge.obj", [(x * 1e300, y * 1e300, z * 1e300) for x, y, z in V])
 open("box_inf.obj", "w").write(open("box.obj").read().replace("v 1 1 1", "v 1 inf 1"))
 open("empty.obj", "w").write("")
+open("utf8.obj", "wb").write(open("box.obj", "rb").read().replace(b"f 1 4 3", b"usemtl \xff\xfeglass\nf 1 4 3"))
 open("truncated.obj", "w").write(open("box.obj").read()[:-20])
 # A glTF sample that is valid glTF but holds no triangles (points only).
 pos = b"".join(struct.pack("<3f", *p) for p in V)
