@@ -43,7 +43,7 @@ struct Material {
   double branch_tie = 0.05;   // a runner-up choice within this score of the best is a near tie
   double branch_tie_rate = 2.0;  // branch chances per grid width at near ties
   double branch_share = 0.4;     // fraction of the parent's remaining force a branch takes
-  double branch_min_force = 0.15;  // a crack branches only while its force >= this x the root force
+  double branch_min_force = 0.15;  // a crack branches only while its force is at least this
   double branch_spacing = 0.03;    // grid widths of crack between two branches of one crack
   double branch_angle = 50.0;      // degrees between a branch's general direction and its parent's
   int branch_depth = 4;            // most generations of branches below a root

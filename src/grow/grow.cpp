@@ -325,7 +325,7 @@ GrowResult Grower::grow(const StrengthGrid& g, const Material& m, const GrowSetu
       // as weak as the choice; the branch takes the second-best look-ahead
       // direction, the next-best when that one is taken.
       bool spawn = false;
-      if (st.depth < m.branch_depth && st.force >= m.branch_min_force * setup.force &&
+      if (st.depth < m.branch_depth && st.force >= m.branch_min_force &&
           st.since_branch >= m.branch_spacing && static_cast<int>(cracks.size()) < kMaxCracks) {
         double stepw = LEN[best.dir] * unit;
         double prob = 0;
@@ -339,6 +339,16 @@ GrowResult Grower::grow(const StrengthGrid& g, const Material& m, const GrowSetu
         for (int k = 1; k < 3; ++k) {
           const Candidate& b = cand[k];
           if (b.dir < 0 || b.collide || b.node == best.node || owner_[b.node] >= 0) continue;
+          // Not into another crack's stress shadow: a branch born beside a
+          // third crack would only close a sliver of a cell a step later.
+          bool shadowed = false;
+          int bi = b.node % W, bj = b.node / W;
+          if (!boundary(bi, bj))
+            for (int k = 0; k < 8 && !shadowed; ++k) {
+              int o = owner_[b.node + DY[k] * W + DX[k]];
+              shadowed = o >= 0 && o != c;
+            }
+          if (shadowed) continue;
           Live& ps = live_state[c];
           Live bs;
           double side = (DX[best.dir] * DY[b.dir] - DY[best.dir] * DX[b.dir]) >= 0 ? 1.0 : -1.0;

@@ -122,19 +122,33 @@ TEST(GrowPhysics, Fig35CracksPreferWeakAndAvoidDark) {
   }
 }
 
-// More force, longer cracks: total length grows over five forces.
+// More force, longer cracks: total length grows over five forces (from tiny
+// to about the force that takes a glass root to the border of a 257 grid;
+// beyond it the grid, not the force, bounds the length), on the bundled
+// textures and a generated one, for a brittle and a tough material. And more
+// force never means fewer branches.
 TEST(GrowPhysics, MoreForceLongerCracks) {
-  StrengthGrid g = have("textures/fbm.png") ? bundled("fbm", 257)
-                                             : grid_of(257, 257, [](int i, int j) { return 0.5f + 0.3f * std::sin(i * 0.05f + j * 0.03f); });
-  for (const std::string& m : {std::string("glass"), std::string("stone")}) {
-    double prev = -1;
-    for (double f : {0.1, 0.2, 0.4, 0.8, 1.6}) {
-      double len = 0;
-      for (uint64_t seed = 1; seed <= 3; ++seed) len += total_length(grow_on(g, m, seed, f).cracks);
-      EXPECT_GT(len, prev) << m << " force " << f;
-      prev = len;
+  std::vector<StrengthGrid> grids = {
+      grid_of(257, 257, [](int i, int j) { return 0.5f + 0.3f * std::sin(i * 0.05f + j * 0.03f); })};
+  for (const char* t : {"fig35", "fbm", "radial"})
+    if (have(std::string("textures/") + t + ".png")) grids.push_back(bundled(t, 257));
+  for (size_t k = 0; k < grids.size(); ++k)
+    for (const std::string& m : {std::string("glass"), std::string("stone")}) {
+      double prev = -1;
+      for (double f : {0.05, 0.1, 0.2, 0.4, 0.8}) {
+        double len = 0;
+        for (uint64_t seed = 1; seed <= 3; ++seed) len += total_length(grow_on(grids[k], m, seed, f).cracks);
+        EXPECT_GT(len, prev) << "texture " << k << ", " << m << ", force " << f;
+        prev = len;
+      }
+      int prev_branches = -1;
+      for (double f : {0.1, 0.4, 1.6}) {
+        int b = 0;
+        for (uint64_t seed = 1; seed <= 3; ++seed) b += branches(grow_on(grids[k], m, seed, f).cracks);
+        EXPECT_GE(b, prev_branches) << "texture " << k << ", " << m << ", force " << f;
+        prev_branches = b;
+      }
     }
-  }
 }
 
 // Glass branches most and runs longest; stone least (same texture, seeds).
