@@ -34,6 +34,8 @@ struct Material {
   double floor = 0.1;         // fraction of `cost` still spent through white (s = 1)
   double meander = 0.15;      // amplitude of the seeded noise added to each step's choice
   double steer = 0.3;         // pull of a crack's general direction against the texture
+  double launch = 0.06;       // grid widths a root runs from the impact with its steer raised ...
+  double launch_steer = 4.0;  // ... by this factor (the stress near an impact is radial)
   double lookahead = 0.5;     // weight of the best second node in the two-node look-ahead
   double farsight = 0.5;      // weight of the texture a short way ahead along each candidate step
   double farsight_distance = 0.03;  // how far ahead, in grid widths

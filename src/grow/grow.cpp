@@ -43,6 +43,7 @@ struct Live {
   double gx = 1, gy = 0;  // general direction
   double force = 0;
   double since_branch = 0;  // grid widths since this crack last branched
+  double run = 0;           // grid widths this crack has run
   int heading = 0;
   int depth = 0;
 };
@@ -263,7 +264,11 @@ GrowResult Grower::grow(const StrengthGrid& g, const Material& m, const GrowSetu
     cand.dir = qd;
     cand.node = q;
     cand.collide = collide;
-    cand.score = here + near + far + m.lookahead * ahead + m.steer * (1.0 - cosang) + m.meander * rng.uniform();
+    // Near the impact the stress is radial: a root holds its direction
+    // (steer x launch_steer) for its first `launch` grid widths.
+    double steer = m.steer;
+    if (!cracks[c].branch && st.run < m.launch) steer *= m.launch_steer;
+    cand.score = here + near + far + m.lookahead * ahead + steer * (1.0 - cosang) + m.meander * rng.uniform();
     return cand;
   };
 
@@ -282,6 +287,7 @@ GrowResult Grower::grow(const StrengthGrid& g, const Material& m, const GrowSetu
     double len = LEN[cd.dir] * unit;
     st.force -= m.cost * resist(q) * aniso[cd.dir] * len;
     st.since_branch += len;
+    st.run += len;
     st.heading = cd.dir;
     if (cd.collide) {
       cr.end = End::Collision;

@@ -24,6 +24,8 @@ std::vector<Material> builtins() {
     m.floor = 0.08;
     m.meander = 0.12;
     m.steer = 0.25;
+    m.launch = 0.06;
+    m.launch_steer = 4.0;
     m.lookahead = 0.5;
     m.farsight = 0.6;
     m.farsight_distance = 0.03;
@@ -47,6 +49,8 @@ std::vector<Material> builtins() {
     m.floor = 0.12;
     m.meander = 0.18;
     m.steer = 0.3;
+    m.launch = 0.05;
+    m.launch_steer = 4.0;
     m.lookahead = 0.5;
     m.farsight = 0.7;
     m.farsight_distance = 0.03;
@@ -70,9 +74,11 @@ std::vector<Material> builtins() {
     m.cost = 2.0;
     m.floor = 0.2;
     m.meander = 0.3;
-    m.steer = 0.35;
+    m.steer = 0.3;
+    m.launch = 0.03;
+    m.launch_steer = 3.0;
     m.lookahead = 0.6;
-    m.farsight = 0.4;
+    m.farsight = 0.8;
     m.farsight_distance = 0.03;
     m.repel = 0.3;
     m.branch_rate = 1.2;
@@ -96,6 +102,8 @@ std::vector<Material> builtins() {
     m.floor = 0.1;
     m.meander = 0.15;
     m.steer = 0.6;
+    m.launch = 0.03;
+    m.launch_steer = 2.0;
     m.lookahead = 0.5;
     m.farsight = 0.3;
     m.farsight_distance = 0.03;
@@ -128,6 +136,8 @@ const Field kFields[] = {
     {"floor", &Material::floor, 0, 1, false},
     {"meander", &Material::meander, 0, 10, false},
     {"steer", &Material::steer, 0, 10, false},
+    {"launch", &Material::launch, 0, 10, false},
+    {"launch_steer", &Material::launch_steer, 0, 100, false},
     {"lookahead", &Material::lookahead, 0, 10, false},
     {"farsight", &Material::farsight, 0, 10, false},
     {"farsight_distance", &Material::farsight_distance, 0, 1, false},
