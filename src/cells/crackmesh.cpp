@@ -10,6 +10,7 @@
 // tile the slab with no gap and no overlap.
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -54,7 +55,7 @@ Vec2 at_param(const std::vector<Vec2>& pts, const std::vector<double>& t, double
 
 }  // namespace
 
-LoftedPattern loft_cells(const CellsDoc& d, const std::string& file) {
+LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straight) {
   LoftedPattern out;
   out.scale = d.has_grid ? 1.0 / (d.grid_w - 1) : 1.0;
   const size_t nl = d.layers.size();
@@ -65,9 +66,13 @@ LoftedPattern loft_cells(const CellsDoc& d, const std::string& file) {
     double z;
   };
   std::vector<Level> levels;
-  if (d.layers.front().depth > 0) levels.push_back({0, 0.0});
-  for (size_t k = 0; k < nl; ++k) levels.push_back({k, -d.layers[k].depth});
-  if (d.depth > d.layers.back().depth * (1 + 1e-12)) levels.push_back({nl - 1, -d.depth});
+  if (straight) {
+    levels = {{0, 0.0}, {0, -d.depth}};
+  } else {
+    if (d.layers.front().depth > 0) levels.push_back({0, 0.0});
+    for (size_t k = 0; k < nl; ++k) levels.push_back({k, -d.layers[k].depth});
+    if (d.depth > d.layers.back().depth * (1 + 1e-12)) levels.push_back({nl - 1, -d.depth});
+  }
   const size_t nv = levels.size();
   if (nv < 2) fail_input(file, "the slab has no thickness (depth 0)");
   for (const Level& l : levels) out.level_z.push_back(l.z);
@@ -355,12 +360,48 @@ void run_crackmesh(const MeshOptions& o) {
   if (json_path == o.output) fail_usage("--json: the side file would overwrite the OBJ (" + o.output + ")");
   check_not_same_file(input, o.output);
   check_not_same_file(input, json_path);
+  {
+    // The side file's default name (PATTERN.obj -> PATTERN.json) may be some
+    // other stage's file: overwrite only an earlier pattern.
+    std::error_code ec;
+    if (fs::exists(json_path, ec)) {
+      std::string fmt;
+      try {
+        Json old = parse_json(read_file(json_path), json_path);
+        if (old.is_object() && old.contains("format") && old["format"].is_string()) fmt = old["format"].get<std::string>();
+      } catch (const Error&) {
+      }
+      if (fmt != "crackkit.pattern")
+        fail_usage(json_path + " exists and is not a crackkit.pattern file" + (fmt.empty() ? "" : " (it is " + fmt + ")") +
+                   "; refusing to overwrite it (give --json)");
+    }
+  }
   const std::string file = display_name(input);
   std::string bytes = read_file(input);
   Json j = parse_json(bytes, file);
   check_header(j, "crackkit.cells", 1, file);
   CellsDoc d = cells_from_json(j, file);
-  LoftedPattern lp = loft_cells(d, file);
+  if (o.walls != "auto" && o.walls != "loft" && o.walls != "straight")
+    fail_usage("--walls: \"" + o.walls + "\" is not auto, loft or straight");
+  LoftedPattern lp = loft_cells(d, file, o.walls == "straight");
+  std::string walls = o.walls == "straight" ? "straight" : "loft";
+  int crossed = -1;
+  if (o.walls == "auto" && lp.level_z.size() > 2) {
+    for (const auto& v : lp.volumes)
+      if (cells::volume_self_intersects(lp.vertices, lp.triangles, v.first, v.count)) {
+        crossed = v.id;
+        break;
+      }
+    if (crossed >= 0) {
+      if (!o.quiet)
+        std::fprintf(stderr,
+                     "crackmesh: warning: %s: lofted volume %d intersects itself (its layers' cracks move past "
+                     "each other); writing straight walls from layer %d instead\n",
+                     file.c_str(), crossed, d.layers.front().index);
+      lp = loft_cells(d, file, true);
+      walls = "straight";
+    }
+  }
 
   const fs::path json_dir = fs::absolute(json_path).lexically_normal().parent_path();
   auto rel = [&](const std::string& p) {
@@ -400,6 +441,9 @@ void run_crackmesh(const MeshOptions& o) {
   Json lz = Json::array();
   for (double z : lp.level_z) lz.push_back(z);
   pj["levels_z"] = lz;
+  pj["walls"] = walls;
+  pj["walls_asked"] = o.walls;
+  if (crossed >= 0) pj["walls_reason"] = "lofted volume " + std::to_string(crossed) + " intersected itself";
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   for (const Vec3& v : lp.vertices)
     for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], v[c]), hi[c] = std::max(hi[c], v[c]);

@@ -113,7 +113,8 @@ Json parse_json(const std::string& bytes, const std::string& file) {
   if (bytes.empty()) fail_input(file, "empty file (expected JSON)");
   try {
     return Json::parse(bytes);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
+    // parse_error, and out_of_range for numbers too large for a double (1e999).
     std::string msg = e.what();
     // nlohmann's text: "[json.exception.parse_error.101] parse error at line 1, ..."
     auto p = msg.find("] ");

@@ -74,4 +74,9 @@ bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
 std::vector<std::array<int, 3>> triangulate_polygon(const std::vector<std::vector<Vec2>>& loops,
                                                     const std::vector<std::vector<int>>& ids);
 
+// Does the closed volume made of tris[first, first + count) intersect itself
+// (CGAL Polygon_mesh_processing, src/cells/selfx.cpp)?
+bool volume_self_intersects(const std::vector<Vec3>& vertices, const std::vector<std::array<uint32_t, 3>>& tris,
+                            size_t first, size_t count);
+
 }  // namespace crackkit::cells

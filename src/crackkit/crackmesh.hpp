@@ -46,7 +46,9 @@ Vec2 to_pattern_xy(const CellsDoc& d, Vec2 grid);
 // in opposite orientation. Ends: the cell's ring (with holes) at the top and
 // bottom levels, triangulated by CGAL constrained Delaunay. Throws
 // Error(BadInput) naming `file` for cells it cannot close.
-LoftedPattern loft_cells(const CellsDoc& d, const std::string& file);
+// straight: extrude layer 0's cells straight down through the slab instead
+// (prisms: never self-intersecting; see docs/crackmesh.md on lofted walls).
+LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straight = false);
 
 struct MeshOptions {
   std::vector<std::string> inputs;  // CELLS.json, or (with library) PATTERN.json files
@@ -54,6 +56,10 @@ struct MeshOptions {
   std::string json;                 // PATTERN.json ("" = output with .json)
   std::string debug_png;
   bool library = false;
+  // auto: loft, and fall back to straight walls (with a warning) when a
+  // lofted volume intersects itself; loft: always loft; straight: extrude layer 0.
+  std::string walls = "auto";
+  bool quiet = false;
 };
 void run_crackmesh(const MeshOptions& o);
 

@@ -12,7 +12,16 @@ int main(int argc, char** argv) {
   app.add_option("INPUT", o.inputs, "CELLS.json; with --library: PATTERN.json files")->required();
   app.add_option("-o,--output", o.output, "PATTERN.obj to write (with --library: library.json)")->required();
   app.add_option("--json", o.json, "PATTERN.json side file (default: the OBJ's name with .json)");
+  app.add_option("--walls", o.walls,
+                 "loft: walls run through every layer's cells; straight: layer 0's cells extruded through the slab "
+                 "(prisms, never self-intersecting); auto: loft unless a lofted volume intersects itself, then "
+                 "straight (with a warning)")
+      ->check(CLI::IsMember({"auto", "loft", "straight"}))
+      ->capture_default_str();
   app.add_flag("--library", o.library, "Write library.json (crackkit.library) over the PATTERN.json files given");
   app.add_option("--debug-png", o.debug_png, "Also draw an exploded view of the volumes into this PNG");
-  return tool.run(argc, argv, [&] { crackkit::run_crackmesh(o); });
+  return tool.run(argc, argv, [&] {
+    o.quiet = tool.quiet();
+    crackkit::run_crackmesh(o);
+  });
 }

@@ -44,7 +44,7 @@ std::string grow_and_layer(const std::string& texture, const std::string& materi
   return lay.string();
 }
 
-int g_fallbacks = 0, g_entries = 0;
+int g_fallbacks = 0, g_entries = 0, g_straight = 0;
 
 struct Entry {
   std::string texture, material;
@@ -77,6 +77,19 @@ void check_entry(const Entry& e, int* vertical) {
   EXPECT_TRUE(d.layers[0].outside_dangling.empty() || mode != EncloseMode::Clockwise) << what;
   LoftedPattern lp = loft_cells(d, "cells.json");
   auto s = cells_check::loft_valid(lp, what);
+  // Lofted walls can cross where a layer's cracks move past each other;
+  // crackmesh --walls auto then writes straight walls, which never do.
+  int crossing = 0;
+  for (const auto& v : lp.volumes) crossing += cells::volume_self_intersects(lp.vertices, lp.triangles, v.first, v.count);
+  if (crossing > 0) {
+    ++g_straight;
+    LoftedPattern st = loft_cells(d, "cells.json", true);
+    auto ss = cells_check::loft_valid(st, what + " straight");
+    for (const auto& v : st.volumes)
+      EXPECT_FALSE(cells::volume_self_intersects(st.vertices, st.triangles, v.first, v.count)) << what << " straight";
+    const double enclosed0 = d.layers[0].enclosed_area * st.scale * st.scale;
+    EXPECT_NEAR(ss.total, enclosed0 * d.depth, 1e-9 * ss.total) << what << " straight";
+  }
   EXPECT_GT(d.cells.size(), mode == EncloseMode::Rect ? 0u : 1u) << what;
   if (cells_check::outer_walls_vertical(d)) {
     ++*vertical;
@@ -106,7 +119,8 @@ TEST(LibraryEntries, EveryTextureClockwise) {
       check_entry({t, "glass", uv[0], uv[1], EncloseMode::Clockwise}, &vertical);
       ++n;
     }
-  std::printf("%d of %d entries have vertical outer walls, %d fell back to extend\n", vertical, n, g_fallbacks);
+  std::printf("%d of %d entries have vertical outer walls, %d fell back to extend, %d to straight walls\n", vertical, n,
+              g_fallbacks, g_straight);
   EXPECT_LE(g_fallbacks * 8, n);  // clockwise gives up on few entries
 }
 
