@@ -354,6 +354,7 @@ void run_crackmesh(const MeshOptions& o) {
   }
   if (o.inputs.size() != 1) fail_usage("give exactly one CELLS.json (or --library with PATTERN.json files)");
   if (o.output == "-") fail_usage("-o: the pattern OBJ must be a file (PATTERN.json names it)");
+  if (extension_lower(o.output) != "obj") fail_usage("-o: " + o.output + ": the pattern is written as OBJ; name it .obj");
   const std::string& input = o.inputs[0];
   std::string json_path = o.json;
   if (json_path.empty()) json_path = fs::path(o.output).replace_extension(".json").string();

@@ -30,6 +30,9 @@ LayersInput layers_input_from_json(const Json& j, const std::string& file) {
   in.h = static_cast<int>(as_int(g[1], file, "grid[1]"));
   if (in.w < 3 || in.h < 3 || in.w > 65536 || in.h > 65536) fail_input(file, "grid: W and H must be 3 to 65536");
   in.impact = node_from(need(j, "impact", file), file, "impact");
+  if (in.impact.i < 0 || in.impact.j < 0 || in.impact.i >= in.w || in.impact.j >= in.h)
+    fail_input(file, "impact: node [" + std::to_string(in.impact.i) + "," + std::to_string(in.impact.j) +
+                         "] is outside the " + std::to_string(in.w) + "x" + std::to_string(in.h) + " grid");
   if (j.contains("impact_uv") && j["impact_uv"].is_array() && j["impact_uv"].size() == 2) {
     in.has_uv = true;
     in.impact_uv = {as_number(j["impact_uv"][0], file, "impact_uv[0]"), as_number(j["impact_uv"][1], file, "impact_uv[1]")};
@@ -130,13 +133,15 @@ LayersInput layers_input_from_json(const Json& j, const std::string& file) {
     in.layers.push_back(std::move(L));
   }
   // The slab's depth: top-level, or the layering parameters, or the deepest layer.
-  if (j.contains("depth") && j["depth"].is_number()) in.depth = need_number(j, "depth", file);
-  else if (j.contains("parameters") && j["parameters"].is_object() && j["parameters"].contains("depth") &&
-           j["parameters"]["depth"].is_number())
+  if (j.contains("depth")) {
+    in.depth = need_number(j, "depth", file);
+    if (!(in.depth > 0)) fail_input(file, "depth: must be positive");
+  } else if (j.contains("parameters") && j["parameters"].is_object() && j["parameters"].contains("depth")) {
     in.depth = need_number(j["parameters"], "depth", file, "parameters");
-  else
-    in.depth = in.layers.back().depth;
-  if (!(in.depth > 0)) in.depth = 0.1;
+    if (!(in.depth > 0)) fail_input(file, "parameters.depth: must be positive");
+  } else {
+    in.depth = in.layers.back().depth > 0 ? in.layers.back().depth : 0.1;
+  }
   // A deepest layer at the slab's depth up to rounding (0.1 * 3/3) is at it.
   if (in.depth < in.layers.back().depth && in.layers.back().depth - in.depth <= 1e-9 * in.depth)
     in.depth = in.layers.back().depth;

@@ -60,7 +60,8 @@ Pslg pslg_from_json(const Json& j, const std::string& file) {
     if (g.size() != 2) fail_input(file, "grid: expected [W, H]");
     p.grid_w = static_cast<int>(as_int(g[0], file, "grid[0]"));
     p.grid_h = static_cast<int>(as_int(g[1], file, "grid[1]"));
-    if (p.grid_w < 2 || p.grid_h < 2) fail_input(file, "grid: W and H must be at least 2");
+    if (p.grid_w < 2 || p.grid_h < 2 || p.grid_w > 65536 || p.grid_h > 65536)
+      fail_input(file, "grid: W and H must be 2 to 65536");
     p.has_grid = true;
   }
   if (j.contains("impact")) {

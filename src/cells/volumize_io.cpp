@@ -118,7 +118,8 @@ CellsDoc cells_from_json(const Json& j, const std::string& file) {
     if (g.size() != 2) fail_input(file, "grid: expected [W, H]");
     d.grid_w = static_cast<int>(as_int(g[0], file, "grid[0]"));
     d.grid_h = static_cast<int>(as_int(g[1], file, "grid[1]"));
-    if (d.grid_w < 2 || d.grid_h < 2) fail_input(file, "grid: W and H must be at least 2");
+    if (d.grid_w < 2 || d.grid_h < 2 || d.grid_w > 65536 || d.grid_h > 65536)
+      fail_input(file, "grid: W and H must be 2 to 65536");
     d.has_grid = true;
   }
   if (j.contains("impact")) {
@@ -203,6 +204,18 @@ CellsDoc cells_from_json(const Json& j, const std::string& file) {
           L.centroid.push_back({as_number(c[0], file, w + ".centroids[]"), as_number(c[1], file, w + ".centroids[]")});
     if (lj.contains("outside_dangling")) L.outside_dangling = ints_from(lj["outside_dangling"], file, w + ".outside_dangling");
     d.layers.push_back(std::move(L));
+  }
+  for (const Cell& c : d.cells) {
+    auto check_ids = [&](const std::vector<int>& ids, const std::string& what, bool allow_outside) {
+      for (int n : ids)
+        if ((n < 0 && !(allow_outside && n == -1)) || n >= static_cast<int>(d.cells.size()) || (!allow_outside && n == c.id))
+          fail_input(file, "cells[" + std::to_string(c.id) + "]." + what + ": " + std::to_string(n) + " is not another cell");
+    };
+    check_ids(c.neighbours, "neighbours", false);
+    check_ids(c.outer.across, "across", true);
+    for (int dc : c.dangling)
+      if (dc < 0 || static_cast<size_t>(dc) >= nc)
+        fail_input(file, "cells[" + std::to_string(c.id) + "].dangling: chain " + std::to_string(dc) + " out of range");
   }
   // Rings must close in every layer: each side ends where the next begins.
   for (const Cell& c : d.cells) {
