@@ -89,6 +89,13 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
   auto report = [&](const std::string& what) {
     std::cerr << name_ << ": error: " << what << "\n" << name_ << ": command: " << command_line_ << "\n";
   };
+  // --print-config reports the resolved options even when required inputs are
+  // left out (a user checks a rule's options before wiring the files).
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--print-config") {
+      for (CLI::Option* opt : app_.get_options()) opt->required(false);
+      break;
+    }
   try {
     app_.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
