@@ -21,7 +21,7 @@ endif
 all: build
 
 help:
-	@echo "make deps | build | test | demo | lib | bench | install PREFIX=... | clean"
+	@echo "make deps | build | test | demo | lib | bench | fuzz | install PREFIX=... | clean"
 
 deps:
 	@bash scripts/deps.sh
@@ -50,8 +50,15 @@ clean:
 # ---------------------------------------------------------------------------
 # The pattern library and the demo: run after `build` by a second make, so the
 # tools exist before any rule that uses them is considered.
+# Parallel by default (JOBS); an outer make -j's jobserver is used when there is one.
+SUBJOBS := $(if $(findstring jobserver,$(MAKEFLAGS)),,-j$(JOBS))
 lib: build
-	$(MAKE) --no-print-directory -f mk/pipeline.mk BIN=$(BIN) OUT=$(OUT) library
+	$(MAKE) --no-print-directory $(SUBJOBS) -f mk/pipeline.mk BIN=$(BIN) OUT=$(OUT) library
 
 demo: build
-	$(MAKE) --no-print-directory -f mk/pipeline.mk BIN=$(BIN) OUT=$(OUT) demo
+	$(MAKE) --no-print-directory $(SUBJOBS) -f mk/pipeline.mk BIN=$(BIN) OUT=$(OUT) demo
+
+# libFuzzer targets for every reader, each run for a bounded time (clang is
+# installed on first use); crashes become cases in tests/bad/.
+fuzz: deps
+	bash scripts/fuzz.sh
