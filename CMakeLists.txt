@@ -15,6 +15,13 @@ set(CRACKKIT_SANITIZE "" CACHE STRING "comma-separated -fsanitize list")
 if(CRACKKIT_SANITIZE)
   add_compile_options(-fsanitize=${CRACKKIT_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${CRACKKIT_SANITIZE})
+  if(CRACKKIT_SANITIZE MATCHES "undefined")
+    # CGAL 5.5's arrangement iterators downcast their base node types
+    # (Arrangement_2_iterators.h:293), which UBSan's vptr check reports on every
+    # arrangement walk (tests/bad/FINDINGS.md F16). The rest of UBSan stays on.
+    add_compile_options(-fno-sanitize=vptr)
+    add_link_options(-fno-sanitize=vptr)
+  endif()
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
