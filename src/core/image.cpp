@@ -5,6 +5,9 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -13,6 +16,37 @@
 #include "crackkit/json.hpp"
 
 namespace crackkit {
+
+namespace {
+// OIIO's error texts hold one line per layer (format, libpng, ...); a tool's
+// error is one line, so they are joined.
+std::string one_line(std::string e) {
+  while (!e.empty() && (e.back() == '\n' || e.back() == ' ')) e.pop_back();
+  for (size_t p; (p = e.find('\n')) != std::string::npos;) e.replace(p, 1, "; ");
+  return e;
+}
+
+// libpng reports decode errors by printing "libpng error: ..." on stderr itself
+// before OIIO returns its own text (which we pass on, on one line); the tool's
+// message is the one line a user should see, so fd 2 is muted while decoding.
+class StderrMute {
+ public:
+  StderrMute() : saved_(::dup(2)) {
+    int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, 2);
+    if (null >= 0) ::close(null);
+  }
+  ~StderrMute() {
+    if (saved_ >= 0) {
+      ::dup2(saved_, 2);
+      ::close(saved_);
+    }
+  }
+
+ private:
+  int saved_;
+};
+}  // namespace
 
 float Grey::bilinear(double x, double y) const {
   x = std::clamp(x, 0.0, static_cast<double>(width - 1));
@@ -34,11 +68,10 @@ StrengthTexture read_strength_texture(const std::string& path, const std::string
   OIIO::ImageSpec config;
   void* ptr = &mem;
   config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &ptr);
+  StderrMute mute;
   auto in = OIIO::ImageInput::open(path, &config);
   if (!in) {
-    std::string err = OIIO::geterror();
-    auto nl = err.find('\n');
-    if (nl != std::string::npos) err = err.substr(0, nl);
+    std::string err = one_line(OIIO::geterror());
     fail_input(display_name(path), "not an image OpenImageIO can read" + (err.empty() ? "" : " (" + err + ")"));
   }
   const OIIO::ImageSpec& spec = in->spec();
@@ -48,7 +81,7 @@ StrengthTexture read_strength_texture(const std::string& path, const std::string
   int nc = spec.nchannels;
   std::vector<float> all(static_cast<size_t>(spec.width) * spec.height * nc);
   if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, all.data()))
-    fail_input(display_name(path), "cannot decode image (" + in->geterror() + ")");
+    fail_input(display_name(path), "cannot decode image (" + one_line(in->geterror()) + ")");
   t.source_channels = nc;
   int alpha = spec.alpha_channel;
   if (alpha < 0 && (nc == 2 || nc == 4)) alpha = nc - 1;
@@ -193,7 +226,7 @@ void Canvas::save_png(const std::string& path) const {
   for (size_t i = 0; i < px_.size(); ++i)
     bytes[i] = static_cast<unsigned char>(std::lround(std::clamp(px_[i], 0.0f, 1.0f) * 255.0f));
   if (!o->open(out.temp_path(), spec) || !o->write_image(OIIO::TypeDesc::UINT8, bytes.data()) || !o->close())
-    fail_write(path, "cannot write image (" + o->geterror() + ")");
+    fail_write(path, "cannot write image (" + one_line(o->geterror()) + ")");
   out.commit();
 }
 
