@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include "crackkit/error.hpp"
@@ -153,6 +154,12 @@ void check_ascii_numbers(const std::string& path, const std::string& ext, const 
   bool ply_ascii = false;
   bool first = true;
   std::vector<double> off_values;  // OFF: every number after the keyword
+  struct OffLine {
+    double first;
+    size_t count;
+    int line;
+  };
+  std::vector<OffLine> off_lines;  // OFF: each data line's first value and value count
   size_t pos = 0;
   int line = 0;
   while (pos < bytes.size()) {
@@ -173,6 +180,28 @@ void check_ascii_numbers(const std::string& path, const std::string& ext, const 
     }
     if (tok.empty()) continue;
     if (kind == Ply && !body) {
+      // OpenMesh loops forever on some garbled headers and reserves whatever
+      // an element count says (FINDINGS F18): check the header first.
+      if (first) {
+        first = false;
+        if (tok.size() != 1 || tok[0] != "ply") fail_input(path, "not a PLY file (no 'ply' line first)");
+        continue;
+      }
+      static const std::set<std::string_view> keywords = {"format", "comment", "obj_info", "element", "property",
+                                                          "end_header"};
+      if (!keywords.count(tok[0]))
+        fail_input(path, "line " + std::to_string(line) + ": unknown PLY header keyword '" +
+                             std::string(tok[0].substr(0, 40)) + "'");
+      if (tok[0] == "element") {
+        unsigned long long n = 0;
+        auto r = tok.size() == 3 ? std::from_chars(tok[2].data(), tok[2].data() + tok[2].size(), n)
+                                 : std::from_chars_result{tok[0].data(), std::errc::invalid_argument};
+        if (r.ec != std::errc() || r.ptr != tok[2].data() + tok[2].size())
+          fail_input(path, "line " + std::to_string(line) + ": PLY element line is not 'element NAME COUNT'");
+        if (n > bytes.size())  // every element takes at least one byte
+          fail_input(path, "line " + std::to_string(line) + ": element count " + std::to_string(n) +
+                               " cannot fit in a " + std::to_string(bytes.size()) + "-byte file");
+      }
       if (tok[0] == "format") ply_ascii = tok.size() > 1 && tok[1] == "ascii";
       if (tok[0] == "end_header") {
         if (!ply_ascii) return;
@@ -184,7 +213,24 @@ void check_ascii_numbers(const std::string& path, const std::string& ext, const 
     if (kind == Off && first) {
       first = false;
       if (tok[0].find("OFF") == std::string_view::npos) return;  // not OFF: OpenMesh will say so
-      if (tok.size() > 1 && tok[1] == "BINARY") return;
+      // The keyword is [ST][C][N][4][n]OFF; anything else in it is garbage that
+      // OpenMesh would read as a binary header with huge counts (FINDINGS F17).
+      std::string_view kw = tok[0];
+      if (kw.size() < 3 || kw.substr(kw.size() - 3) != "OFF" ||
+          kw.substr(0, kw.size() - 3).find_first_not_of("STCN4n") != std::string_view::npos)
+        fail_input(path, "not an OFF file (bad keyword line)");
+      if (tok.size() > 1 && tok[1] == "BINARY") {
+        // Binary counts follow the keyword line as 32-bit integers; a vertex
+        // takes 12 bytes, so refuse counts the file cannot hold.
+        if (pos + 12 > bytes.size()) fail_input(path, "truncated binary OFF header");
+        uint32_t c[2];
+        std::memcpy(c, bytes.data() + pos, 8);
+        auto swap = [](uint32_t v) { return __builtin_bswap32(v); };
+        uint64_t room = bytes.size() / 12;
+        if ((c[0] > room || c[1] > bytes.size()) && (swap(c[0]) > room || swap(c[1]) > bytes.size()))
+          fail_input(path, "binary OFF header counts cannot fit in a " + std::to_string(bytes.size()) + "-byte file");
+        return;
+      }
       from = 1;
     }
     if (kind == Stl) {
@@ -197,14 +243,26 @@ void check_ascii_numbers(const std::string& path, const std::string& ext, const 
         fail_input(path, "line " + std::to_string(line) + ": '" + std::string(tok[i]) + "' is not a finite number");
       if (kind == Off) off_values.push_back(std::strtod(std::string(tok[i]).c_str(), nullptr));
     }
+    if (kind == Off && from < tok.size())
+      off_lines.push_back({std::strtod(std::string(tok[from]).c_str(), nullptr), tok.size() - from, line});
   }
   // A truncated OFF also reads as "success" with garbage: the header's counts
   // promise at least 3 numbers per vertex and 4 per face.
   if (kind == Off && off_values.size() >= 2) {
     double nv = off_values[0], nf = off_values[1];
-    if (nv >= 0 && nf >= 0 && static_cast<double>(off_values.size()) < 3 + 3 * nv + 4 * nf)
+    if (nv < 0 || nf < 0) fail_input(path, "negative counts in the OFF header");
+    if (static_cast<double>(off_values.size()) < 3 + 3 * nv + 4 * nf)
       fail_input(path, "truncated: the header promises " + std::to_string(static_cast<long>(nv)) + " vertices and " +
                            std::to_string(static_cast<long>(nf)) + " faces");
+    // Each face line is "n i1 .. in [colour]": OpenMesh reserves n, so an n the
+    // line does not hold is refused (FINDINGS F17: 5e10-corner faces).
+    size_t first_face = off_lines.empty() || off_lines[0].count < 2 ? 0 : 1 + static_cast<size_t>(nv);
+    for (size_t k = first_face; first_face > 0 && k < off_lines.size() && k < first_face + static_cast<size_t>(nf); ++k) {
+      const OffLine& fl = off_lines[k];
+      if (fl.first < 1 || fl.first != std::floor(fl.first) || fl.first > static_cast<double>(fl.count - 1))
+        fail_input(path, "line " + std::to_string(fl.line) + ": a face with " + std::to_string(static_cast<long long>(fl.first)) +
+                             " corners on a line of " + std::to_string(fl.count - 1) + " indices");
+    }
   }
 }
 

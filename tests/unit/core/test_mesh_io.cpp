@@ -284,8 +284,16 @@ TEST(MeshErrors, OffErrorTextsArePinned) {
             "cut.off: truncated: the header promises 3 vertices and 1 faces");
   EXPECT_EQ(read_error(write_text("points.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")),
             "points.off: empty mesh: no triangles");
-  EXPECT_EQ(read_error(write_text("garbage.ply", "this is not a ply file\n")).substr(0, 37),
-            "garbage.ply: not a readable ply file ");
+  EXPECT_EQ(read_error(write_text("garbage.ply", "this is not a ply file\n")),
+            "garbage.ply: not a PLY file (no 'ply' line first)");
+  // Header checks made before OpenMesh sees the file (FINDINGS F17, F18).
+  EXPECT_EQ(read_error(write_text("kw.ply", "ply\nformat ascii 1.0\nprt vertex 8\nend_header\n")),
+            "kw.ply: line 3: unknown PLY header keyword 'prt'");
+  EXPECT_EQ(read_error(write_text("count.ply", "ply\nformat ascii 1.0\nelement vertex 99999999\nend_header\n")),
+            "count.ply: line 3: element count 99999999 cannot fit in a 56-byte file");
+  EXPECT_EQ(read_error(write_text("kw.off", "OFF\xa2\xa2\n3 1 0\n")), "kw.off: not an OFF file (bad keyword line)");
+  EXPECT_EQ(read_error(write_text("corners.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n54888888881 0 1 2\n")),
+            "corners.off: line 6: a face with 54888888881 corners on a line of 3 indices");
 }
 
 // GLB and glTF round trips: float precision, same triangles, attributes,
