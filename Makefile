@@ -34,8 +34,12 @@ configure: $(BUILD)/build.ninja
 build: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
+ifneq ($(SANITIZE),)
+  # The uninstrumented GL/X stack's process-lifetime allocations (FINDINGS F19).
+  TEST_ENV := LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1
+endif
 test: build
-	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 1500
+	$(TEST_ENV) ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 1500
 
 bench: build
 	@mkdir -p $(OUT)/bench
@@ -45,7 +49,7 @@ install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
 
 clean:
-	rm -rf build build-san $(OUT)
+	rm -rf build build-san build-fuzz $(OUT)
 
 # ---------------------------------------------------------------------------
 # The pattern library and the demo: run after `build` by a second make, so the
