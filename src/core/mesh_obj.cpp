@@ -167,9 +167,22 @@ std::vector<NamedMesh> read_obj(const std::string& file, const std::string& byte
     return v;
   };
 
+  // Names end up in glTF (JSON) and MTL files, which must be UTF-8 (FINDINGS F11).
+  auto valid_utf8 = [](std::string_view t) {
+    for (size_t i = 0; i < t.size();) {
+      unsigned char c = static_cast<unsigned char>(t[i]);
+      size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+      if (n == 0 || i + n > t.size()) return false;
+      for (size_t k = 1; k < n; ++k)
+        if ((static_cast<unsigned char>(t[i + k]) >> 6) != 2) return false;
+      i += n;
+    }
+    return true;
+  };
   for_each_line(bytes, [&](std::string_view raw, int line) {
     std::string_view s = trim(raw);
     if (s.empty() || s[0] == '#') return;
+    if (!valid_utf8(s)) fail_line(line, "not valid UTF-8 text");
     auto tok = split_ws(s);
     std::string_view key = tok[0];
     if (key == "v") {
