@@ -36,7 +36,8 @@ build: deps $(BUILD)/build.ninja
 
 ifneq ($(SANITIZE),)
   # The uninstrumented GL/X stack's process-lifetime allocations (FINDINGS F19).
-  TEST_ENV := LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1
+  # (ASan cannot run under ulimit -v: CRACKKIT_SANITIZED lets such cases drop the cap.)
+  TEST_ENV := CRACKKIT_SANITIZED=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1
 endif
 test: build
 	$(TEST_ENV) ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 1500
