@@ -1,4 +1,4 @@
-# A PNG claiming 0x0 pixels: exit 1 (libpng also prints its own line).
+# A PNG claiming 0x0 pixels: exit 1, one error line (libpng's own print is muted).
 : # in/zero.png is copied in
 crackgrow zero.png -o out.json
 rc=$?
