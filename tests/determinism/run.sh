@@ -63,11 +63,11 @@ for line in open(db, errors="replace"):
     for d in deps.replace("|", " ").split():
         for t in target.split():
             users[d].add(t)
-seen, todo = set(), [tex]
-while todo:
-    for u in users.get(todo.pop(), ()):
+seen, frontier = set(), [tex]
+while frontier:
+    for u in users.get(frontier.pop(), ()):
         if u not in seen:
-            seen.add(u); todo.append(u)
+            seen.add(u); frontier.append(u)
 for t in sorted(seen):
     if t.startswith("out1/"):
         print(t[len("out1/"):])
