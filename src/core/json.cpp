@@ -118,7 +118,21 @@ Json parse_json(const std::string& bytes, const std::string& file) {
     std::string msg = e.what();
     // nlohmann's text: "[json.exception.parse_error.101] parse error at line 1, ..."
     auto p = msg.find("] ");
-    fail_input(file, "not valid JSON: " + (p == std::string::npos ? msg : msg.substr(p + 2)));
+    if (p != std::string::npos) msg = msg.substr(p + 2);
+    // nlohmann quotes the bytes it last read; from a binary file those are
+    // not text (FINDINGS F5): escape them so stderr stays one clean line.
+    std::string clean;
+    for (unsigned char c : msg) {
+      if (c >= 0x20 && c < 0x7f) {
+        clean += static_cast<char>(c);
+      } else {
+        static const char* hex = "0123456789abcdef";
+        clean += "\\x";
+        clean += hex[c >> 4];
+        clean += hex[c & 15];
+      }
+    }
+    fail_input(file, "not valid JSON: " + clean);
   }
 }
 
