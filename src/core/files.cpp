@@ -80,12 +80,16 @@ void write_file_atomic(const std::string& path, std::string_view bytes) {
   out.commit();
 }
 
-AtomicOutput::AtomicOutput(std::string path) : path_(std::move(path)), temp_(make_temp_name(path_)) {
+void check_output_path(const std::string& path) {
   std::error_code ec;
-  if (fs::is_directory(path_, ec)) fail_write(path_, "is a directory");
-  fs::path parent = fs::path(path_).parent_path();
+  if (fs::is_directory(path, ec)) fail_write(path, "is a directory");
+  fs::path parent = fs::path(path).parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec))
-    fail_write(path_, "directory does not exist: " + parent.string());
+    fail_write(path, "directory does not exist: " + parent.string());
+}
+
+AtomicOutput::AtomicOutput(std::string path) : path_(std::move(path)), temp_(make_temp_name(path_)) {
+  check_output_path(path_);
 }
 
 AtomicOutput::~AtomicOutput() {

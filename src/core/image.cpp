@@ -217,6 +217,11 @@ void Canvas::fill_polygon(const std::vector<std::array<double, 2>>& pts, std::ar
   }
 }
 
+void check_image_output(const std::string& path) {
+  check_output_path(path);
+  if (!OIIO::ImageOutput::create(path)) fail_write(path, "cannot write an image of this type (use .png)");
+}
+
 void Canvas::save_png(const std::string& path) const {
   AtomicOutput out(path);
   auto o = OIIO::ImageOutput::create(path);

@@ -17,6 +17,11 @@ std::string read_file(const std::string& path);
 // throws Error(CannotWrite). "-" writes stdout.
 void write_file_atomic(const std::string& path, std::string_view bytes);
 
+// What AtomicOutput checks first (not a directory, its folder exists), for
+// a tool that should fail before long work rather than at the end.
+// Throws Error(CannotWrite).
+void check_output_path(const std::string& path);
+
 // For libraries that insist on writing a path themselves (OIIO, tinygltf):
 // hand them temp_path(), then commit(). The destructor removes the temporary
 // unless commit() succeeded.

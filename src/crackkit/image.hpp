@@ -36,6 +36,10 @@ StrengthTexture read_strength_texture(const std::string& path, const std::string
 std::vector<Grey> mip_chain(const Grey& base, int max_levels);
 
 // An RGB picture for --debug-png: draw, then save (atomic, PNG by extension).
+// What Canvas::save_png checks before it writes (an image type OIIO can
+// write, the folder exists), for a tool to fail fast. Throws Error(CannotWrite).
+void check_image_output(const std::string& path);
+
 class Canvas {
  public:
   Canvas(int width, int height, std::array<float, 3> background = {0, 0, 0});

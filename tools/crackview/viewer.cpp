@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "crackkit/error.hpp"
+#include "crackkit/files.hpp"
 #include "crackkit/image.hpp"
 #include "crackkit/view_scene.hpp"
 #include "renderer.hpp"
@@ -380,9 +381,10 @@ void Viewer::do_crack() {
   paused_ = false;
   last_crack_ms_ = (now_s() - t0) * 1000.0;
   last_fracture_ms_ = r.stats.seconds_total * 1000.0;
-  report(std::to_string(r.pieces.size()) + " pieces (fracture " + std::to_string(int(r.stats.seconds_total * 1000)) +
-             " ms)",
-         false);
+  const std::string took = " (fracture " + std::to_string(int(r.stats.seconds_total * 1000)) + " ms)";
+  if (headless_ && !opt_.bench) tool_.info(std::to_string(r.pieces.size()) + " pieces" + took);
+  // No timing in a screenshot: its bytes must not change from run to run.
+  report(std::to_string(r.pieces.size()) + " pieces" + (headless_ && !opt_.bench ? "" : took), false);
 }
 
 void Viewer::reset() {
@@ -449,7 +451,12 @@ void Viewer::draw_ui(int w, int h) {
   ImGui::Begin("##fps", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoInputs |
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
-  ImGui::Text("%.1f fps  %.2f ms", fps_, frame_ms_);
+  if (headless_ && !opt_.bench)
+    // A screenshot is an output like any other: same arguments, same bytes
+    // (the measured rate would differ every run; --verbose prints it).
+    ImGui::Text("-- fps  (off-screen)");
+  else
+    ImGui::Text("%.1f fps  %.2f ms", fps_, frame_ms_);
   size_t tris = 0;
   if (obj_) tris = pieces_ ? pieces_->triangle_count() : obj_->triangle_count();
   ImGui::Text("%zu triangles", tris);
@@ -488,7 +495,7 @@ void Viewer::draw_ui(int w, int h) {
     ImGui::BeginDisabled(!can_crack || !preview_ || !preview_->pattern);
     if (ImGui::Button("Crack", ImVec2(-1, 0))) do_crack();
     ImGui::EndDisabled();
-    if (last_crack_ms_ >= 0) ImGui::Text("last crack: %.1f ms", last_crack_ms_);
+    if (last_crack_ms_ >= 0 && !(headless_ && !opt_.bench)) ImGui::Text("last crack: %.1f ms", last_crack_ms_);
     ImGui::Separator();
     if (ImGui::Button(paused_ ? "Continue" : "Pause", ImVec2(135, 0))) paused_ = !paused_;
     ImGui::SameLine();
@@ -654,6 +661,13 @@ void Viewer::run() {
   if (!opt_.camera.empty()) cam = parse_number_list(opt_.camera, 3, "--camera");
   if (!opt_.impact.empty()) imp = parse_number_list(opt_.impact, 3, "--impact");
   if (!cam.empty() && !(cam[2] > 0)) fail_usage("--camera: DIST must be > 0");
+  if (headless_) {
+    // Before the window and any simulation (FINDINGS F15): a bad picture
+    // path fails at once, with or without a display.
+    for (const std::string& f : opt_.files) check_not_same_file(f, opt_.screenshot);
+    if (!opt_.library.empty()) check_not_same_file(opt_.library, opt_.screenshot);
+    check_image_output(opt_.screenshot);
+  }
   load_files();
   open_window();
   wireframe_ = opt_.wireframe;
@@ -752,7 +766,10 @@ void Viewer::run() {
       }
       std::fflush(stdout);
     }
-    if (headless_) screenshot();
+    if (headless_) {
+      tool_.info("off-screen frames: " + std::to_string(fps_) + " fps");
+      screenshot();
+    }
     return;
   }
   for (long rendered = 0; !glfwWindowShouldClose(win_);) {

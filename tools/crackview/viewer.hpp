@@ -30,8 +30,8 @@ struct Options {
   double drop = 0.25;     // ground below the object, x its largest extent
   uint64_t seed = 1;
   int slab = 16;          // resolution of the generated slab (no FILE)
-  int object = 0;
-  int samples = 4;        // MSAA samples (window and screenshot)         // which FILE is shown first
+  int object = 0;         // which FILE is shown first
+  int samples = 4;        // MSAA samples (window and screenshot)
 };
 
 // The whole program: window (or headless screenshot), until Esc / --frames.
