@@ -372,8 +372,10 @@ std::vector<Vec2> ring_points(const CellsLayer& L, const CellRing& r) {
   return pts;
 }
 
-CellsDoc volumize(const Pslg& p, const std::string& file) {
+CellsDoc volumize(const Pslg& input, const std::string& file) {
+  Pslg p = input;
   CellsDoc d;
+  d.pinches_resolved = resolve_pinches(p);
   d.info = p.info;
   d.has_grid = p.has_grid;
   d.grid_w = p.grid_w;

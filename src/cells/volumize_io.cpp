@@ -329,6 +329,7 @@ void run_crackvolumize(const VolumizeOptions& o) {
   }
   st["dangling_chains"] = dangling;
   st["holes"] = holes;
+  st["pinches"] = d.pinches_resolved;
   extra["stats"] = st;
   std::string out = dump_canonical(cells_to_json(d, extra));
   if (!o.debug_png.empty()) draw_cells_png(d, o.debug_png);

@@ -72,13 +72,22 @@ struct CellsDoc {
   std::vector<CellChain> chains;
   std::vector<Cell> cells;
   std::vector<CellsLayer> layers;
+  int pinches_resolved = 0;  // see resolve_pinches (not written: stats.pinches in CELLS.json)
 };
 
 // Points of a ring in one layer (the chains' points, each chain's last point
 // left out as the next one starts there).
 std::vector<Vec2> ring_points(const CellsLayer& L, const CellRing& r);
 
-// The cells of every layer. `file` names the input in messages. Throws
+// Resolves every pinch of p in place: where a bounded face meets a vertex in
+// two or more wedges (a hole touching its ring, two holes touching), the
+// wedges are moved a small step apart and joined to the vertex by new
+// "pinch" chains, so every cell lofts into a 2-manifold volume
+// (src/cells/pinch.cpp). Same graph in every layer, same new chains. Returns
+// how many pinches it resolved.
+int resolve_pinches(Pslg& p);
+
+// The cells of every layer (after resolve_pinches on a copy of p). `file` names the input in messages. Throws
 // Error(BadInput): crossing edges (naming both and the point), a layer that
 // encloses nothing, layers whose cells differ.
 CellsDoc volumize(const Pslg& p, const std::string& file);

@@ -5,9 +5,6 @@
 # fracture picks plate and bowl entries), two impacts, a 33x33 grid, 2 layers.
 export LIB_TEXTURES="bowl fig35 plate" LIB_MORE_TEXTURES= LIB_IMPACTS="c q1"
 export LIB_GROW_OPTS="--grid 33x33" LIB_LAYER_OPTS="--layers 2 --depth 0.1"
-# Only `library` for now: `demo` fails at its fracture step on every pattern
-# crackmesh makes (tests/bad/FINDINGS.md F14); drop this line once it is fixed.
-export DETERMINISM_TARGETS=library
 bash "$SRC/tests/determinism/run.sh" "$(dirname "$(command -v crackgrow)")" "$SRC" >log.txt 2>err.txt
 rc=$?
 if [ $rc -eq 0 ]; then echo "determinism: ok"; else cat log.txt; tail -n 20 err.txt; fi

@@ -76,6 +76,21 @@ inline void cells_tile(const CellsDoc& d, const std::string& what) {
     }
 }
 
+// No cell meets a point twice: its rings (outer and holes) are simple and
+// disjoint in every layer, so it lofts into a 2-manifold (no pinch left).
+inline void rings_simple(const CellsDoc& d, const std::string& what) {
+  for (const CellsLayer& L : d.layers)
+    for (const Cell& c : d.cells) {
+      std::set<std::pair<double, double>> seen;
+      std::vector<const CellRing*> rings{&c.outer};
+      for (const CellRing& h : c.holes) rings.push_back(&h);
+      for (const CellRing* r : rings)
+        for (const Vec2& q : ring_points(L, *r))
+          EXPECT_TRUE(seen.insert({q.x, q.y}).second)
+              << what << " layer " << L.index << ": cell " << c.id << " meets (" << q.x << ", " << q.y << ") twice";
+    }
+}
+
 struct LoftSummary {
   double total = 0;
   int shared_walls = 0;

@@ -123,31 +123,92 @@ TEST(Volumize, DanglingEdgesAreListedNotSplit) {
   cells_check::cells_tile(d, "dangling");
 }
 
-// A triangle touching the square's boundary at one vertex: the square's face
-// is pinched there; it becomes a cell with a hole that touches its ring. Its
-// volume touches itself along the vertical edge under that vertex (four wall
-// triangles there: a known limit, see docs/crackmesh.md), but it is still a
-// closed, consistently oriented surface: every directed edge is matched by
-// its reverse, and the volumes sum to the slab.
+// A triangle touching the square's boundary at one vertex pinches the
+// square's face there: the face meets that vertex in two wedges. Lofted as it
+// is, its walls would meet four at a time along the vertex's line (not a
+// 2-manifold: fracture refused it, FINDINGS F14). resolve_pinches pulls the
+// triangle's corner a small step into the triangle and joins it to the
+// vertex by a pinch edge inside the square's cell: the triangle becomes an
+// ordinary hole, the outline does not move, the cells still tile the square
+// exactly, and every volume is a closed 2-manifold.
 TEST(Volumize, HoleTouchingTheBoundaryAtAVertex) {
   Pslg p = one_layer({{0, 0}, {2, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 2}, {3, 2}},
                      {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 0}, {1, 6}, {6, 5}, {5, 1}});
   CellsDoc d = volumize(p, "hand.json");
+  EXPECT_EQ(d.pinches_resolved, 1);
   ASSERT_EQ(d.cells.size(), 2u);
-  EXPECT_EQ(sorted_areas(d), (std::vector<double>{2, 14}));
+  std::vector<double> a = sorted_areas(d);
+  EXPECT_LT(a[0], 2);  // the triangle, less a sliver ε wide
+  EXPECT_GT(a[0], 1.95);
+  EXPECT_NEAR(a[0] + a[1], 16, 1e-12);
+  const Cell& square = d.cells[0].holes.empty() ? d.cells[1] : d.cells[0];
+  const Cell& triangle = d.cells[0].holes.empty() ? d.cells[0] : d.cells[1];
+  EXPECT_EQ(square.holes.size(), 1u);
+  EXPECT_EQ(square.dangling.size(), 1u);  // the pinch edge
+  EXPECT_TRUE(square.outside);
+  EXPECT_FALSE(triangle.outside);
+  int pinch_chains = 0;
+  for (const CellChain& c : d.chains) pinch_chains += c.kind == "pinch";
+  EXPECT_EQ(pinch_chains, 0) << "a PSLG without chain ids gets unlabelled edges";
   cells_check::cells_tile(d, "pinch");
-  LoftedPattern lp = loft_cells(d, "hand.json");
-  double total = 0;
-  for (const auto& v : lp.volumes) {
-    std::map<std::pair<uint32_t, uint32_t>, int> directed;
-    for (size_t t = v.first; t < v.first + v.count; ++t)
-      for (int c = 0; c < 3; ++c) ++directed[{lp.triangles[t][c], lp.triangles[t][(c + 1) % 3]}];
-    for (const auto& [e, n] : directed) EXPECT_EQ(directed[std::make_pair(e.second, e.first)], n);
-    EXPECT_GT(v.volume, 0);
-    total += v.volume;
+  cells_check::rings_simple(d, "pinch");
+  for (bool straight : {false, true}) {
+    LoftedPattern lp = loft_cells(d, "hand.json", straight);
+    auto s = cells_check::loft_valid(lp, "pinch");
+    EXPECT_NEAR(s.total, 16 * d.depth, 1e-12);
   }
-  EXPECT_NEAR(total, 16 * d.depth, 1e-12);
-  EXPECT_NEAR(lp.volumes[d.cells[0].holes.empty() ? 1 : 0].volume, 14 * d.depth, 1e-12);
+}
+
+// Two triangles inside a square touching each other at one vertex: the
+// square's face meets it in two wedges (its two holes touch). Resolved, both
+// corners are pulled back and the square has two separate holes.
+TEST(Volumize, TwoHolesTouchingEachOther) {
+  Pslg p = one_layer({{0, 0}, {6, 0}, {6, 6}, {0, 6}, {3, 3}, {1, 2}, {1, 4}, {5, 2}, {5, 4}},
+                     {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 4}, {4, 7}, {7, 8}, {8, 4}});
+  CellsDoc d = volumize(p, "hand.json");
+  EXPECT_EQ(d.pinches_resolved, 1);
+  ASSERT_EQ(d.cells.size(), 3u);
+  int holes = 0;
+  for (const Cell& c : d.cells) holes += static_cast<int>(c.holes.size());
+  EXPECT_EQ(holes, 2);
+  std::vector<double> a = sorted_areas(d);
+  EXPECT_NEAR(a[0], 2, 0.05);
+  EXPECT_NEAR(a[1], 2, 0.05);
+  EXPECT_LT(a[1], 2);
+  EXPECT_NEAR(a[0] + a[1] + a[2], 36, 1e-12);
+  cells_check::cells_tile(d, "two holes");
+  cells_check::rings_simple(d, "two holes");
+  auto s = cells_check::loft_valid(loft_cells(d, "hand.json"), "two holes");
+  EXPECT_NEAR(s.total, 36 * d.depth, 1e-12);
+}
+
+// The same pinch in two layers (other coordinates, labelled chains as
+// crackenclose writes them): the same pinch chains in both, so the cells
+// match and loft between the layers into 2-manifolds.
+TEST(Volumize, PinchesMatchAcrossLayers) {
+  Json j = {{"format", "crackkit.pslg"}, {"version", 1}, {"generator", "test 1"}, {"depth", 1.0}};
+  j["chains"] = Json::array();
+  for (int c = 0; c < 8; ++c) j["chains"].push_back({{"id", c}, {"kind", "crack"}, {"crack", c}});
+  Json L0, L1;
+  L0["vertices"] = {{0, 0}, {2, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 2}, {3, 2}};
+  L1["vertices"] = {{0, 0}, {2.5, 0}, {4, 0}, {4, 4}, {0, 4}, {1.5, 2.5}, {3, 1.5}};
+  Json edges = Json::array();
+  const std::vector<std::array<int, 2>> e = {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 0}, {1, 6}, {6, 5}, {5, 1}};
+  for (size_t i = 0; i < e.size(); ++i) edges.push_back({e[i][0], e[i][1], static_cast<int>(i)});
+  L0["edges"] = L1["edges"] = edges;
+  L0["depth"] = 0.0;
+  L1["depth"] = 1.0;
+  j["layers"] = {L0, L1};
+  CellsDoc d = volumize(pslg_from_json(j, "two.json"), "two.json");
+  EXPECT_EQ(d.pinches_resolved, 1);
+  ASSERT_EQ(d.cells.size(), 2u);
+  int pinch_chains = 0;
+  for (const CellChain& c : d.chains) pinch_chains += c.kind == "pinch";
+  EXPECT_EQ(pinch_chains, 1);
+  cells_check::cells_tile(d, "two layers");
+  cells_check::rings_simple(d, "two layers");
+  auto s = cells_check::loft_valid(loft_cells(d, "two.json"), "two layers");
+  EXPECT_NEAR(s.total, 16.0, 1e-12);
 }
 
 // Two layers with the same topology and other coordinates: same cells, matched.
