@@ -1,14 +1,10 @@
 # A real LAYERS.json (crackgrow + cracklayer on a bundled texture, small grid),
 # then every bad variant of it, and files of other tools.
 set -e
-cp "$DATA/textures/fig35.png" fig35.png
-crackgrow fig35.png --grid 33x33 -o grow.json -q
-cracklayer grow.json --layers 2 -o layers.json -q
-: > empty.json
+source "$SRC/tests/bad/common.sh"
+good_inputs layers
+foreign_files scene.json
 head -c 900 layers.json > truncated.json
-printf '{"name": "left-pad", "version": "1.3.0", "main": "index.js"}\n' > package.json
-printf '{"type": "FeatureCollection", "features": [{"type": "Feature", "geometry": {"type": "LineString", "coordinates": [[1, 2], [3, 4]]}, "properties": {}}]}\n' > roads.json
-printf '{"asset": {"version": "2.0"}, "scenes": [{"nodes": []}], "scene": 0}\n' > scene.json
 python3 - <<'P'
 import json
 g = json.load(open("layers.json"))

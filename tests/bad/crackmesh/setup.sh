@@ -1,17 +1,10 @@
 # A real CELLS.json and PATTERN.json (the stages before, small grid), then
 # every bad variant of the cells, and files of other tools.
 set -e
-cp "$DATA/textures/fig35.png" fig35.png
-crackgrow fig35.png --grid 33x33 -o grow.json -q
-cracklayer grow.json --layers 2 -o layers.json -q
-crackenclose layers.json -o pslg.json -q
-crackvolumize pslg.json -o cells.json -q
-crackmesh cells.json -o pattern.obj --json pattern.json -q
-: > empty.json
+source "$SRC/tests/bad/common.sh"
+good_inputs pattern
+foreign_files scene.json
 head -c 900 cells.json > truncated.json
-printf '{"name": "left-pad", "version": "1.3.0", "main": "index.js"}\n' > package.json
-printf '{"type": "FeatureCollection", "features": []}\n' > roads.json
-printf '{"asset": {"version": "2.0"}, "scenes": [{"nodes": []}], "scene": 0}\n' > scene.json
 python3 - <<'P'
 import json
 g = json.load(open("cells.json"))
