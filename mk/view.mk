@@ -17,6 +17,9 @@ view-demo: $(OUT)/demo/before.png $(OUT)/demo/after.png
 # xvfb-run may fail its own clean-up (status 5) after crackview succeeded;
 # crackview writes the PNG atomically, so a PNG that exists after `rm -f` is
 # a success.
+# `|| test -s $@`: xvfb-run can exit non-zero while it tears its X server
+# down after crackview succeeded; crackview writes the PNG atomically, so a
+# picture there means crackview finished (and none means it failed).
 $(OUT)/demo/before.png: $(VIEW_TARGET) $(VIEW_LIBRARY) $(BIN)/crackview
 	@mkdir -p $(@D)
 	@rm -f $@
