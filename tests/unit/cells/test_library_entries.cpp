@@ -44,7 +44,7 @@ std::string grow_and_layer(const std::string& texture, const std::string& materi
   return lay.string();
 }
 
-int g_fallbacks = 0, g_entries = 0, g_straight = 0;
+int g_fallbacks = 0, g_entries = 0, g_straight = 0, g_pinches = 0;
 
 struct Entry {
   std::string texture, material;
@@ -74,6 +74,8 @@ void check_entry(const Entry& e, int* vertical) {
   cells_check::pslg_planar(p, what);
   CellsDoc d = volumize(p, "pslg.json");
   cells_check::cells_tile(d, what);
+  cells_check::rings_simple(d, what);  // no pinch left (src/cells/pinch.cpp)
+  g_pinches += d.pinches_resolved;
   EXPECT_TRUE(d.layers[0].outside_dangling.empty() || mode != EncloseMode::Clockwise) << what;
   LoftedPattern lp = loft_cells(d, "cells.json");
   auto s = cells_check::loft_valid(lp, what);
@@ -119,8 +121,8 @@ TEST(LibraryEntries, EveryTextureClockwise) {
       check_entry({t, "glass", uv[0], uv[1], EncloseMode::Clockwise}, &vertical);
       ++n;
     }
-  std::printf("%d of %d entries have vertical outer walls, %d fell back to extend, %d to straight walls\n", vertical, n,
-              g_fallbacks, g_straight);
+  std::printf("%d of %d entries have vertical outer walls, %d fell back to extend, %d to straight walls, %d pinches resolved\n",
+              vertical, n, g_fallbacks, g_straight, g_pinches);
   EXPECT_LE(g_fallbacks * 8, n);  // clockwise gives up on few entries
 }
 
