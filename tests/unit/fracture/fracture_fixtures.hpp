@@ -9,6 +9,7 @@
 #include <map>
 #include <vector>
 
+#include "crackkit/icosphere.hpp"
 #include "crackkit/pattern.hpp"
 #include "crackkit/rng.hpp"
 
@@ -41,31 +42,9 @@ inline Mesh box(Vec3 lo, Vec3 hi) {
 // Icosphere of radius r: 20 * 4^level triangles, smooth normals, spherical UVs
 // (UVs shared per vertex; the seam is not split, which is fine for tests).
 inline Mesh icosphere(int level, double r = 1.0, Vec3 c = {}) {
-  const double t = (1 + std::sqrt(5.0)) / 2;
-  std::vector<Vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  for (Vec3& p : v) p = crackkit::normalized(p);
-  std::vector<std::array<uint32_t, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                                            {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                            {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                                            {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  for (int l = 0; l < level; ++l) {
-    std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
-    auto m = [&](uint32_t a, uint32_t b) {
-      auto k = std::minmax(a, b);
-      auto it = mid.find(k);
-      if (it != mid.end()) return it->second;
-      v.push_back(crackkit::normalized(v[a] + v[b]));
-      return mid[k] = static_cast<uint32_t>(v.size() - 1);
-    };
-    std::vector<std::array<uint32_t, 3>> g;
-    g.reserve(f.size() * 4);
-    for (auto& tr : f) {
-      uint32_t a = m(tr[0], tr[1]), b = m(tr[1], tr[2]), cc = m(tr[2], tr[0]);
-      g.push_back({tr[0], a, cc}), g.push_back({tr[1], b, a}), g.push_back({tr[2], cc, b}), g.push_back({a, b, cc});
-    }
-    f.swap(g);
-  }
+  crackkit::UnitIcosphere sphere = crackkit::unit_icosphere(level);
+  const std::vector<Vec3>& v = sphere.positions;
+  const std::vector<std::array<uint32_t, 3>>& f = sphere.triangles;
   Mesh out;
   out.materials.push_back({"surface", {0.6, 0.7, 0.9, 1}, ""});
   for (Vec3 p : v) {
