@@ -1,14 +1,18 @@
 # mk/view.mk: the demo's pictures, by headless crackview under Xvfb: the
 # bundled plate with the library's pattern shown at the impact (before.png)
 # and 0.6 s after the in-process Crack, pieces falling and landing
-# (after.png). Included by mk/pipeline.mk (BIN, OUT from the top Makefile).
+# (after.png), with the plate's pattern (the texture fracture uses for it).
+# Included by mk/pipeline.mk after mk/fracture.mk (BIN, OUT from the top
+# Makefile).
 VIEW_TARGET  ?= data/meshes/plate.obj
 VIEW_LIBRARY ?= $(OUT)/lib/library.json
 VIEW_IMPACT  ?= 0.2,0.1,0.1
 VIEW_CAMERA  ?= 30,40,4.5
 VIEW_TIME    ?= 0.6
+VIEW_TEXTURE ?= $(FRACTURE_plate_TEXTURE)
 VIEW_SHOT     = xvfb-run -a -s "-screen 0 1280x720x24" $(BIN)/crackview --size 1280x720 \
-                --camera $(VIEW_CAMERA) --library $(VIEW_LIBRARY) --impact $(VIEW_IMPACT)
+                --camera $(VIEW_CAMERA) --library $(VIEW_LIBRARY) --impact $(VIEW_IMPACT) \
+                $(if $(VIEW_TEXTURE),--texture $(VIEW_TEXTURE))
 
 .PHONY: demo view-demo
 demo: view-demo

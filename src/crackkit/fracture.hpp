@@ -86,6 +86,11 @@ Vec2 surface_uv(const Mesh& m, const SurfaceHit& hit);
 // Throws Error(BadInput, library.path, ...) when no entry matches.
 size_t choose_library_entry(const Library& lib, const std::string& texture, const std::string& material, Vec2 uv);
 
+// The texture to pick library entries by when none is asked for: the stem of
+// a base-colour texture of one of the target's materials that the library has
+// entries for, else "" (any). fracture and crackview both use it.
+std::string target_texture_in_library(const Mesh& target, const Library& lib);
+
 // Where the pattern goes. world(p) = origin + axis_x*(scale_xy*p.x) +
 // axis_y*(scale_xy*p.y) + axis_z*(scale_z*lift(p.z)), axis_z = -direction, so
 // pattern depth (-z) runs along the impact direction. lift() raises the top

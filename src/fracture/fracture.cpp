@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -221,6 +222,14 @@ Vec2 surface_uv(const Mesh& m, const SurfaceHit& hit) {
   std::stable_sort(ax, ax + 3, [&](int i, int j) { return ext[i] > ext[j]; });
   auto frac = [&](int k) { return ext[k] > 0 ? (hit.point[k] - b.lo[k]) / ext[k] : 0.5; };
   return {frac(ax[0]), frac(ax[1])};
+}
+
+std::string target_texture_in_library(const Mesh& target, const Library& lib) {
+  for (const Material& m : target.materials)
+    if (!m.base_color_texture.empty())
+      for (const LibraryEntry& e : lib.entries)
+        if (e.texture == std::filesystem::path(m.base_color_texture).stem().string()) return e.texture;
+  return "";
 }
 
 size_t choose_library_entry(const Library& lib, const std::string& texture, const std::string& material, Vec2 uv) {

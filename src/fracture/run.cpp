@@ -29,8 +29,6 @@ std::string relative_to(const std::string& file, const std::string& holder) {
   return rel.generic_string();
 }
 
-std::string stem_of(const std::string& path) { return fs::path(path).stem().string(); }
-
 Mesh combine(const std::vector<Piece>& pieces) {
   Mesh m;
   for (const Piece& p : pieces) {
@@ -220,16 +218,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
     fail_input(job.target, "the coordinates are too large (extent above 1e100): areas and volumes would overflow");
 
   std::string tex = job.options.texture;
-  if (tex.empty() && !job.library.empty()) {
-    // The target's own texture, when the library knows it.
-    for (const Material& m : target.materials)
-      if (!m.base_color_texture.empty())
-        for (const LibraryEntry& e : lib.entries)
-          if (e.texture == stem_of(m.base_color_texture)) {
-            tex = e.texture;
-            break;
-          }
-  }
+  if (tex.empty() && !job.library.empty()) tex = target_texture_in_library(target, lib);
 
   FractureResult result;
   Json impacts = Json::array();

@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
                  "Files to open: target mesh (obj/off/ply/stl/gltf/glb), PATTERN.json, pieces (glb/gltf/obj "
                  "or PIECES.json), grow/layers/pslg/cells JSON. None: a generated slab");
   app.add_option("--library", o.library, "Crack library (library.json) used by Crack and the pattern preview");
+  app.add_option("--texture", o.texture,
+                 "Library entries of this texture (default: the target material's texture, else any), as fracture");
+  app.add_option("--material", o.material, "Library entries of this material (default: any), as fracture");
   app.add_option("--size", o.size, "Window / screenshot size WxH")->capture_default_str();
   app.add_option("--screenshot", o.screenshot, "Render off-screen, write this PNG and exit");
   app.add_option("--frames", o.frames, "Frames to render before exiting (headless default 3; with --bench 120)")

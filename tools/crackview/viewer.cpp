@@ -85,6 +85,7 @@ class Viewer {
   void draw_ui(int w, int h);
   void one_frame(bool headless);
   void screenshot();
+  FractureOptions fracture_options() const;
   void report(const std::string& msg, bool error);
   // input
   static void on_mouse_button(GLFWwindow*, int, int, int);
@@ -330,9 +331,7 @@ void Viewer::set_impact(const SurfaceHit& hit) {
            !opt_.library.empty());
     return;
   }
-  FractureOptions fo;
-  fo.force = force_;
-  fo.seed = opt_.seed;
+  FractureOptions fo = fracture_options();
   try {
     preview_ = crack_->preview(*library_, h, fo);
     gpu_preview_ = upload_mesh_coloured(preview_->volumes, preview_->volume_of);
@@ -357,9 +356,7 @@ void Viewer::do_crack() {
     return;
   }
   double t0 = now_s();
-  FractureOptions fo;
-  fo.force = force_;
-  fo.seed = opt_.seed;
+  FractureOptions fo = fracture_options();
   FractureResult r;
   try {
     r = crack_->crack(*preview_, fo);
@@ -563,6 +560,19 @@ void Viewer::one_frame(bool headless) {
   render_scene(std::max(vw, 1), std::max(fbh, 1));
   glViewport(0, 0, fbw, fbh);
   draw_ui(width_, height_);
+}
+
+// What fracture would be given: the force on the slider, the seed, and the
+// library entries to pick from (--texture / --material, the target's own
+// texture by default, as fracture does).
+FractureOptions Viewer::fracture_options() const {
+  FractureOptions fo;
+  fo.force = force_;
+  fo.seed = opt_.seed;
+  fo.material = opt_.material;
+  fo.texture = opt_.texture;
+  if (fo.texture.empty() && library_ && crack_) fo.texture = target_texture_in_library(crack_->mesh(), *library_);
+  return fo;
 }
 
 void Viewer::screenshot() {

@@ -13,6 +13,7 @@ namespace crackview {
 struct Options {
   std::vector<std::string> files;
   std::string library;
+  std::string texture, material;  // library entries to pick from ("" texture: the target's own, else any)
   std::string size = "1280x720";
   std::string screenshot;
   int frames = -1;  // -1: 3 in headless, unlimited in a window
