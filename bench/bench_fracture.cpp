@@ -103,12 +103,12 @@ double env_or(const char* name, double d) {
 }
 
 struct Row {
-  int freq;
-  size_t tris;
-  int vols;
-  double t, t_naive = -1, cpu = 0, cpu_naive = -1;
-  long rss;
-  size_t pieces;
+  int freq = 0;
+  size_t tris = 0;
+  int vols = 0;
+  double t = 0, t_naive = -1, cpu = 0, cpu_naive = -1;
+  long rss = 0;
+  size_t pieces = 0;
   FractureStats st;
 };
 std::vector<Row> g_rows;
@@ -125,7 +125,10 @@ void run_case(benchmark::State& state, int freq, int vols) {
   opt.spin_deg = 0;
   SurfaceHit hit = snap_to_surface(target, {0.05, 0.03, 1.0});
   Placement pl = place_pattern(target, pat, hit, std::nullopt, opt);
-  Row row{freq, target.triangles.size(), vols, 0, -1, 0, 0, {}};
+  Row row{};
+  row.freq = freq;
+  row.tris = target.triangles.size();
+  row.vols = vols;
   for (auto _ : state) {
     auto t0 = std::chrono::steady_clock::now();
     double c0 = thread_cpu_s();
