@@ -14,7 +14,9 @@ OUT      ?= out
 ifneq ($(SANITIZE),)
   BUILD := build-san
   BIN   := $(BUILD)/bin
-  CMAKE_EXTRA := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCRACKKIT_SANITIZE=$(SANITIZE)
+  # -g1: line tables are enough for the sanitizers' stack traces, and build
+  # faster than full debug information (CI builds this on 2 cores).
+  CMAKE_EXTRA := -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" -DCRACKKIT_SANITIZE=$(SANITIZE)
 endif
 
 .PHONY: all deps configure build test demo lib bench install clean fuzz help
