@@ -386,21 +386,46 @@ void run_crackmesh(const MeshOptions& o) {
     fail_usage("--walls: \"" + o.walls + "\" is not auto, loft or straight");
   LoftedPattern lp = loft_cells(d, file, o.walls == "straight");
   std::string walls = o.walls == "straight" ? "straight" : "loft";
-  int crossed = -1;
+  size_t lofted_layers = o.walls == "straight" ? 1 : d.layers.size();
+  std::string reason;
   if (o.walls == "auto" && lp.level_z.size() > 2) {
-    for (const auto& v : lp.volumes)
-      if (cells::volume_self_intersects(lp.vertices, lp.triangles, v.first, v.count)) {
-        crossed = v.id;
-        break;
-      }
+    auto first_crossing = [](const LoftedPattern& p) {
+      for (const auto& v : p.volumes)
+        if (cells::volume_self_intersects(p.vertices, p.triangles, v.first, v.count)) return v.id;
+      return -1;
+    };
+    int crossed = first_crossing(lp);
     if (crossed >= 0) {
-      if (!o.quiet)
+      // Keep as much of the 3D pattern as stays valid: loft through the
+      // first k layers only (the k-th extended straight to the slab's
+      // bottom), for the largest k whose volumes do not cross themselves.
+      reason = "lofted volume " + std::to_string(crossed) + " intersected itself with all " +
+               std::to_string(d.layers.size()) + " layers";
+      lofted_layers = 1;
+      for (size_t k = d.layers.size() - 1; k >= 2; --k) {
+        CellsDoc part = d;
+        part.layers.resize(k);
+        LoftedPattern q = loft_cells(part, file);
+        if (first_crossing(q) < 0) {
+          lp = std::move(q);
+          lofted_layers = k;
+          break;
+        }
+      }
+      if (lofted_layers == 1) {
+        lp = loft_cells(d, file, true);
+        walls = "straight";
+      }
+      if (!o.quiet) {
+        std::string what = lofted_layers == 1
+                               ? "writing straight walls from layer " + std::to_string(d.layers.front().index)
+                               : "lofting through the first " + std::to_string(lofted_layers) +
+                                     " layers only, straight below";
         std::fprintf(stderr,
                      "crackmesh: warning: %s: lofted volume %d intersects itself (its layers' cracks move past "
-                     "each other); writing straight walls from layer %d instead\n",
-                     file.c_str(), crossed, d.layers.front().index);
-      lp = loft_cells(d, file, true);
-      walls = "straight";
+                     "each other); %s\n",
+                     file.c_str(), crossed, what.c_str());
+      }
     }
   }
 
@@ -444,7 +469,8 @@ void run_crackmesh(const MeshOptions& o) {
   pj["levels_z"] = lz;
   pj["walls"] = walls;
   pj["walls_asked"] = o.walls;
-  if (crossed >= 0) pj["walls_reason"] = "lofted volume " + std::to_string(crossed) + " intersected itself";
+  pj["walls_layers"] = static_cast<int>(lofted_layers);
+  if (!reason.empty()) pj["walls_reason"] = reason;
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   for (const Vec3& v : lp.vertices)
     for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], v[c]), hi[c] = std::max(hi[c], v[c]);
