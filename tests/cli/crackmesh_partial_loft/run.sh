@@ -1,0 +1,25 @@
+# --walls auto on a library entry whose full loft crosses itself (radial
+# texture, wood, impact at 0.25,0.25, 4 layers, as `make lib` makes it):
+# crackmesh lofts through the first 3 layers instead of falling back to
+# straight walls, says so, and the pattern it writes fractures a closed box
+# into closed pieces that conserve its volume.
+crackgrow -q $DATA/textures/radial.png -o grow.json --grid 257x257 --impact 0.25,0.25 --material $DATA/materials/wood.json &&
+cracklayer -q grow.json -o layers.json --layers 4 --depth 0.1 &&
+crackenclose -q layers.json -o pslg.json --mode clockwise --fallback extend &&
+crackvolumize -q pslg.json -o cells.json || echo "stages: exit $?"
+crackmesh cells.json -o pattern.obj 2>warn.txt || echo "crackmesh: exit $?"
+sed 's/volume [0-9]*/volume N/' warn.txt
+python3 - <<'P'
+import json
+d = json.load(open("pattern.json"))
+print("walls", d["walls"], "through", d["walls_layers"], "of", len(d["layer_depths"]), "layers; reason given:", "walls_reason" in d)
+print("levels", len(d["levels_z"]))
+P
+fracture -q $DATA/meshes/box.obj --pattern pattern.json --ray 0.1,5,0.05,0,-1,0 -o pieces.glb --manifest pieces.json || echo "fracture: exit $?"
+python3 - <<'P'
+import json
+m = json.load(open("pieces.json"))
+t, tot = m["target"], m["totals"]
+print("closed target", t["closed"], "closed pieces", all(p["closed"] for p in m["pieces"]))
+print("volume conserved", abs(tot["volume"] - t["volume"]) <= 1e-9 * t["volume"], "pieces > 1", tot["pieces"] > 1)
+P
