@@ -48,11 +48,9 @@ struct Wedge {                  // a gap to pull
 };
 
 struct Pinch {
-  int vertex = -1;  // arrangement vertex
   Vec2 at;
   std::vector<EdgeName> names;  // sorted names of every PSLG edge at the vertex
   std::vector<Wedge> wedges;    // the gaps to pull there, sorted by names
-  auto key() const { return names; }
 };
 
 bool same(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
@@ -114,7 +112,6 @@ std::vector<Pinch> find_pinches(const PslgLayer& L) {
     for (const auto& [f, rs] : of_face) {
       if (m.faces[f].unbounded || rs.size() < 2) continue;
       Pinch p;
-      p.vertex = v;
       p.at = m.points[v];
       bool ok = true;
       std::set<EdgeName> all;
