@@ -1,4 +1,4 @@
-// Fracture without CGAL: placement, the pattern's hull, attributes on the split
+// Fracture without CGAL: the pattern's hull, attributes on the split
 // surface, islands, interfaces between pieces, merging of small pieces, mass
 // and velocity. The geometry itself is split in split_cgal.cpp.
 #include "crackkit/fracture.hpp"
@@ -14,6 +14,7 @@
 
 #include "crackkit/error.hpp"
 #include "crackkit/fracture_split.hpp"
+#include "crackkit/geometry.hpp"
 #include "crackkit/rng.hpp"
 
 namespace crackkit {
@@ -87,80 +88,10 @@ double geo_volume(const GeoMesh& g) {
   return v / 6;
 }
 
-Bounds bounds_of(const std::vector<Vec3>& pts) {
-  Bounds b;
-  for (const Vec3& p : pts)
-    for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
-  return b;
-}
-double max_extent(const Bounds& b) { return std::max({b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z}); }
 bool overlap(const Bounds& a, const Bounds& b) {
   for (int k = 0; k < 3; ++k)
     if (a.hi[k] < b.lo[k] || b.hi[k] < a.lo[k]) return false;
   return true;
-}
-
-Vec3 barycentric(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
-  Vec3 v0 = b - a, v1 = c - a, v2 = p - a;
-  double d00 = dot(v0, v0), d01 = dot(v0, v1), d11 = dot(v1, v1), d20 = dot(v2, v0), d21 = dot(v2, v1);
-  double den = d00 * d11 - d01 * d01;
-  if (!(std::abs(den) > 0)) return {1.0 / 3, 1.0 / 3, 1.0 / 3};
-  double v = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
-  return {1 - v - w, v, w};
-}
-
-// Closest point on triangle (Ericson, Real-Time Collision Detection §5.1.5).
-Vec3 closest_on_triangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
-  Vec3 ab = b - a, ac = c - a, ap = p - a;
-  double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  Vec3 bp = p - b;
-  double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
-  Vec3 cp = p - c;
-  double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
-  double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-  double den = 1 / (va + vb + vc);
-  return a + ab * (vb * den) + ac * (vc * den);
-}
-
-// Moeller-Trumbore; returns t (or < 0).
-double ray_triangle(Vec3 o, Vec3 d, Vec3 a, Vec3 b, Vec3 c) {
-  Vec3 e1 = b - a, e2 = c - a, pv = cross(d, e2);
-  double det = dot(e1, pv);
-  if (std::abs(det) < 1e-300) return -1;
-  double inv = 1 / det;
-  Vec3 tv = o - a;
-  double u = dot(tv, pv) * inv;
-  if (u < 0 || u > 1) return -1;
-  Vec3 qv = cross(tv, e1);
-  double v = dot(d, qv) * inv;
-  if (v < 0 || u + v > 1) return -1;
-  return dot(e2, qv) * inv;
-}
-
-SurfaceHit make_hit(const Mesh& m, int t, Vec3 p, double dist) {
-  SurfaceHit h;
-  h.point = p;
-  h.triangle = t;
-  h.distance = dist;
-  const auto& tr = m.triangles[t];
-  Vec3 a = m.positions[tr[0]], b = m.positions[tr[1]], c = m.positions[tr[2]];
-  h.barycentric = barycentric(p, a, b, c);
-  Vec3 n = normalized(tri_normal_raw(a, b, c));
-  if (m.has_normals()) {
-    Vec3 s = m.normals[tr[0]] * h.barycentric.x + m.normals[tr[1]] * h.barycentric.y + m.normals[tr[2]] * h.barycentric.z;
-    // Interpolated normals that disagree with the winding (bad files) lose to the face normal.
-    if (length(s) > 0 && dot(s, n) > 0) n = normalized(s);
-  }
-  h.normal = n;
-  return h;
 }
 
 // Pattern-space (world-scaled) planar projection for caps and UV-less targets.
@@ -172,160 +103,6 @@ Vec2 planar_uv(Vec3 q, Vec3 n) {
 }
 
 }  // namespace
-
-// ---------------------------------------------------------------------------
-// Surface queries and placement.
-
-SurfaceHit snap_to_surface(const Mesh& m, Vec3 p, double max_distance) {
-  if (m.triangles.empty()) fail_input("", "the target has no triangles");
-  double best = 1e300;
-  int bt = -1;
-  Vec3 bp;
-  for (size_t t = 0; t < m.triangles.size(); ++t) {
-    const auto& tr = m.triangles[t];
-    Vec3 q = closest_on_triangle(p, m.positions[tr[0]], m.positions[tr[1]], m.positions[tr[2]]);
-    Vec3 d = q - p;
-    double d2 = dot(d, d);
-    if (d2 < best) best = d2, bt = static_cast<int>(t), bp = q;
-  }
-  double dist = std::sqrt(best);
-  if (max_distance >= 0 && dist > max_distance) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "impact %g,%g,%g is %g from the surface (more than %g, 10%% of the target's size)",
-                  p.x, p.y, p.z, dist, max_distance);
-    fail_input("", buf);
-  }
-  return make_hit(m, bt, bp, dist);
-}
-
-std::optional<SurfaceHit> ray_hit(const Mesh& m, Vec3 origin, Vec3 dir) {
-  double best = 1e300;
-  int bt = -1;
-  for (size_t t = 0; t < m.triangles.size(); ++t) {
-    const auto& tr = m.triangles[t];
-    double s = ray_triangle(origin, dir, m.positions[tr[0]], m.positions[tr[1]], m.positions[tr[2]]);
-    if (s > 0 && s < best) best = s, bt = static_cast<int>(t);
-  }
-  if (bt < 0) return std::nullopt;
-  return make_hit(m, bt, origin + dir * best, best * length(dir));
-}
-
-Vec2 surface_uv(const Mesh& m, const SurfaceHit& hit) {
-  if (m.has_uvs() && hit.triangle >= 0) {
-    const auto& tr = m.triangles[hit.triangle];
-    const Vec3& w = hit.barycentric;
-    return m.uvs[tr[0]] * w.x + m.uvs[tr[1]] * w.y + m.uvs[tr[2]] * w.z;
-  }
-  Bounds b = bounds_of(m.positions);
-  int ax[3] = {0, 1, 2};
-  Vec3 ext = b.hi - b.lo;
-  std::stable_sort(ax, ax + 3, [&](int i, int j) { return ext[i] > ext[j]; });
-  auto frac = [&](int k) { return ext[k] > 0 ? (hit.point[k] - b.lo[k]) / ext[k] : 0.5; };
-  return {frac(ax[0]), frac(ax[1])};
-}
-
-std::string target_texture_in_library(const Mesh& target, const Library& lib) {
-  for (const Material& m : target.materials)
-    if (!m.base_color_texture.empty())
-      for (const LibraryEntry& e : lib.entries)
-        if (e.texture == std::filesystem::path(m.base_color_texture).stem().string()) return e.texture;
-  return "";
-}
-
-size_t choose_library_entry(const Library& lib, const std::string& texture, const std::string& material, Vec2 uv) {
-  size_t best = lib.entries.size();
-  double bd = 1e300;
-  for (size_t i = 0; i < lib.entries.size(); ++i) {
-    const LibraryEntry& e = lib.entries[i];
-    if (!texture.empty() && e.texture != texture) continue;
-    if (!material.empty() && e.material != material) continue;
-    double d = dot(e.impact - uv, e.impact - uv);
-    if (d < bd) bd = d, best = i;
-  }
-  if (best == lib.entries.size()) {
-    std::string what = "no library entry";
-    if (!texture.empty()) what += " for texture \"" + texture + "\"";
-    if (!material.empty()) what += std::string(texture.empty() ? " for" : " and") + " material \"" + material + "\"";
-    if (lib.entries.empty()) what = "the library has no entries";
-    fail_input(lib.path, what);
-  }
-  return best;
-}
-
-Vec3 Placement::to_world(Vec3 p) const {
-  double z = p.z;
-  if (lift != 0 && z > lift_below && lift_top > lift_below) z += lift * (z - lift_below) / (lift_top - lift_below);
-  Vec3 az = -direction;
-  return origin + axis_x * (scale_xy * p.x) + axis_y * (scale_xy * p.y) + az * (scale_z * z);
-}
-
-Vec3 Placement::to_pattern(Vec3 w) const {
-  Vec3 d = w - origin;
-  return {dot(d, axis_x) / scale_xy, dot(d, axis_y) / scale_xy, dot(d, -direction) / scale_z};
-}
-
-Placement place_pattern(const Mesh& target, const Pattern& pattern, const SurfaceHit& hit,
-                        std::optional<Vec3> direction, const FractureOptions& opt, const Bounds* reference_bounds) {
-  if (!(opt.force > 0) || !std::isfinite(opt.force)) fail_usage("--force: must be a positive number");
-  Placement pl;
-  pl.origin = hit.point;
-  Vec3 d = direction ? *direction : -hit.normal;
-  if (direction && !(length(d) > 0 && std::isfinite(length(d))))
-    fail_usage("--direction: the impact direction is a zero vector");
-  if (!(length(d) > 0 && std::isfinite(length(d))))
-    fail_input("", "the surface normal at the impact is undefined (a degenerate triangle there); give --direction");
-  d = normalized(d);
-  pl.direction = d;
-  // x: the world axis least aligned with the direction, made orthogonal to it.
-  Vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  int k = 0;
-  for (int i = 1; i < 3; ++i)
-    if (std::abs(d[i]) < std::abs(d[k])) k = i;
-  Vec3 az = -d;
-  Vec3 x = normalized(axes[k] - az * dot(axes[k], az));
-  Vec3 y = cross(az, x);
-  double spin = opt.spin_deg ? *opt.spin_deg : Pcg32(opt.seed).uniform(0.0, 360.0);
-  pl.spin_deg = spin;
-  double r = spin * M_PI / 180.0, cs = std::cos(r), sn = std::sin(r);
-  pl.axis_x = x * cs + y * sn;
-  pl.axis_y = y * cs - x * sn;
-  pl.force = opt.force;
-
-  Bounds b = reference_bounds ? *reference_bounds : bounds_of(target.positions);
-  double D = max_extent(b);
-  if (!(D > 0)) fail_input("", "the target is degenerate (zero size)");
-  if (!(D < 1e100) || !std::isfinite(length(b.hi - b.lo)))
-    fail_input("", "the target's coordinates are too large (extent above 1e100): areas and volumes would overflow");
-  pl.scale_xy = 0.6 * D * std::sqrt(opt.force);
-  // Thickness at the hit along the direction: the next surface the ray meets.
-  double thick = 0;
-  {
-    Vec3 o = hit.point + d * (1e-9 * D);
-    auto h = ray_hit(target, o, d);
-    thick = h ? h->distance : D;
-  }
-  double depth_world = opt.force * std::max(1.2 * thick, 0.25 * pl.scale_xy);
-  double pdepth = pattern.depth;
-  double zmax = -1e300, zmin = 1e300;
-  for (const auto& v : pattern.volumes)
-    for (const Vec3& p : v.mesh.positions) zmax = std::max(zmax, p.z), zmin = std::min(zmin, p.z);
-  if (!(pdepth > 0)) pdepth = zmax - zmin;
-  if (!(pdepth > 0)) fail_input(pattern.path, "the pattern has no depth");
-  pl.scale_z = depth_world / pdepth;
-  // Lift the top band (above the second-highest vertex level) so the volumes
-  // stick out of the surface by a quarter of the pattern width.
-  double znext = -1e300;
-  double tol = 1e-9 * std::max(1.0, std::abs(zmax - zmin));
-  for (const auto& v : pattern.volumes)
-    for (const Vec3& p : v.mesh.positions)
-      if (p.z < zmax - tol) znext = std::max(znext, p.z);
-  if (znext > -1e300) {
-    pl.lift_top = zmax;
-    pl.lift_below = znext;
-    pl.lift = 0.25 * pl.scale_xy / pl.scale_z;
-  }
-  return pl;
-}
 
 // ---------------------------------------------------------------------------
 // Fracture.

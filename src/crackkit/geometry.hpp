@@ -1,0 +1,31 @@
+// Geometry basics shared by every stage (issue 14's core geometry module):
+// bounding boxes, barycentric coordinates, closest point on a triangle and
+// ray-triangle intersection, all in plain double arithmetic. The triangle BVH
+// built on them is crackkit/bvh.hpp.
+#pragma once
+#include <vector>
+
+#include "crackkit/mesh.hpp"
+#include "crackkit/vec.hpp"
+
+namespace crackkit {
+
+// Bounding box of a point set (empty() when `pts` is).
+Bounds bounds_of(const std::vector<Vec3>& pts);
+
+// The box's largest side.
+double max_extent(const Bounds& b);
+
+// Barycentric weights (of a, b, c) of p projected into the plane of the
+// triangle; (1/3, 1/3, 1/3) for a degenerate triangle.
+Vec3 barycentric(Vec3 p, Vec3 a, Vec3 b, Vec3 c);
+
+// Closest point to p on the triangle (a, b, c) (Ericson, Real-Time Collision
+// Detection §5.1.5).
+Vec3 closest_on_triangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c);
+
+// Moeller-Trumbore, both faces: the ray parameter t of the hit of o + t*d with
+// the triangle, or -1 when the ray's line misses it (t may be <= 0: behind).
+double ray_triangle(Vec3 o, Vec3 d, Vec3 a, Vec3 b, Vec3 c);
+
+}  // namespace crackkit
