@@ -44,7 +44,7 @@ Vec3 closest_on_triangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
   return a + ab * (vb * den) + ac * (vc * den);
 }
 
-double ray_triangle(Vec3 o, Vec3 d, Vec3 a, Vec3 b, Vec3 c) {
+double ray_triangle(Vec3 o, Vec3 d, Vec3 a, Vec3 b, Vec3 c, double* u_out, double* v_out) {
   Vec3 e1 = b - a, e2 = c - a, pv = cross(d, e2);
   double det = dot(e1, pv);
   if (std::abs(det) < 1e-300) return -1;
@@ -55,7 +55,14 @@ double ray_triangle(Vec3 o, Vec3 d, Vec3 a, Vec3 b, Vec3 c) {
   Vec3 qv = cross(tv, e1);
   double v = dot(d, qv) * inv;
   if (v < 0 || u + v > 1) return -1;
+  if (u_out) *u_out = u;
+  if (v_out) *v_out = v;
   return dot(e2, qv) * inv;
+}
+
+bool ray_triangle(const Ray& r, Vec3 a, Vec3 b, Vec3 c, double& t, double& u, double& v) {
+  t = ray_triangle(r.origin, r.dir, a, b, c, &u, &v);
+  return t > 0;
 }
 
 }  // namespace crackkit

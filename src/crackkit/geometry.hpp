@@ -1,7 +1,7 @@
 // Geometry basics shared by every stage (issue 14's core geometry module):
 // bounding boxes, barycentric coordinates, closest point on a triangle and
 // ray-triangle intersection, all in plain double arithmetic. The triangle BVH
-// built on them is crackkit/bvh.hpp.
+// built on them (ray and closest-point queries) is crackkit/bvh.hpp.
 #pragma once
 #include <vector>
 
@@ -26,6 +26,14 @@ Vec3 closest_on_triangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c);
 
 // Moeller-Trumbore, both faces: the ray parameter t of the hit of o + t*d with
 // the triangle, or -1 when the ray's line misses it (t may be <= 0: behind).
-double ray_triangle(Vec3 o, Vec3 d, Vec3 a, Vec3 b, Vec3 c);
+// `u`, `v` (when given) receive the barycentrics of b and c at the hit.
+double ray_triangle(Vec3 o, Vec3 d, Vec3 a, Vec3 b, Vec3 c, double* u = nullptr, double* v = nullptr);
+
+struct Ray {
+  Vec3 origin, dir;  // the viewer's eye rays have a unit dir; the queries take any
+};
+
+// The same test on a Ray: true on a hit in front (t > 0), with t, u, v.
+bool ray_triangle(const Ray& r, Vec3 a, Vec3 b, Vec3 c, double& t, double& u, double& v);
 
 }  // namespace crackkit

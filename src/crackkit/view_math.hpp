@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 
+#include "crackkit/geometry.hpp"  // Ray
 #include "crackkit/mesh.hpp"
 #include "crackkit/vec.hpp"
 
@@ -38,10 +39,6 @@ Vec3 rotate(const Quat& q, Vec3 v);
 Quat integrate_rotation(const Quat& q, Vec3 w, double dt);
 Mat4 rotation_matrix(const Quat& q);
 
-struct Ray {
-  Vec3 origin, dir;  // dir is unit length
-};
-
 // Orbit camera around `target`, y up (the glTF convention the meshes use).
 // Azimuth turns about +y (0 looks from +z), elevation lifts the eye above the
 // xz plane; clamped to +-89 degrees so the view never flips.
@@ -61,7 +58,7 @@ struct OrbitCamera {
   // Frames a bounding box: target at its centre, the whole sphere around it in
   // view with a 10% margin (F key).
   void frame(const Bounds& b, double aspect = 1.0);
-  // The eye ray through pixel (px, py), measured from the top-left corner.
+  // The eye ray (unit dir) through pixel (px, py), measured from the top-left corner.
   Ray ray(double px, double py, int width, int height) const;
 };
 

@@ -14,7 +14,7 @@
 #include "crackkit/fracture.hpp"
 #include "crackkit/mesh.hpp"
 #include "crackkit/pattern.hpp"
-#include "crackkit/view_bvh.hpp"
+#include "crackkit/bvh.hpp"
 #include "crackkit/view_sim.hpp"
 
 namespace crackkit::view {

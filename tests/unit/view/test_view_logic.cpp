@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "crackkit/view_bvh.hpp"
+#include "crackkit/bvh.hpp"
 #include "crackkit/view_math.hpp"
 #include "crackkit/view_sim.hpp"
 

@@ -1,29 +1,17 @@
-// Binned-SAH bounding volume hierarchy for ray picking (view_bvh.hpp).
+// Binned-SAH bounding volume hierarchy: ray and closest-point queries (bvh.hpp).
+#include "crackkit/bvh.hpp"
+
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <limits>
+#include <utility>
 
-#include "crackkit/view_bvh.hpp"
-
-namespace crackkit::view {
-
-bool ray_triangle(const Ray& r, Vec3 a, Vec3 b, Vec3 c, double& t, double& u, double& v) {
-  Vec3 e1 = b - a, e2 = c - a;
-  Vec3 p = cross(r.dir, e2);
-  double det = dot(e1, p);
-  if (std::abs(det) < 1e-300) return false;
-  double inv = 1.0 / det;
-  Vec3 s = r.origin - a;
-  u = dot(s, p) * inv;
-  if (u < 0 || u > 1) return false;
-  Vec3 q = cross(s, e1);
-  v = dot(r.dir, q) * inv;
-  if (v < 0 || u + v > 1) return false;
-  t = dot(e2, q) * inv;
-  return t > 0;
-}
+namespace crackkit {
 
 namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Box {
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
@@ -44,19 +32,77 @@ struct Box {
   }
 };
 
-// Slab test against a node box; returns entry distance or +inf on a miss.
+// The largest float <= x (-inf below the float range) and the smallest >= x.
+float float_down(double x) {
+  if (x > FLT_MAX) return FLT_MAX;
+  if (x < -FLT_MAX) return -std::numeric_limits<float>::infinity();
+  float f = static_cast<float>(x);
+  return f > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float float_up(double x) {
+  if (x < -FLT_MAX) return -FLT_MAX;
+  if (x > FLT_MAX) return std::numeric_limits<float>::infinity();
+  float f = static_cast<float>(x);
+  return f < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
+// Slab test against a node box; returns the entry parameter or +inf on a miss.
+// A zero direction component tests the origin against that slab (no 0 * inf).
 inline double hit_box(const std::array<float, 3>& lo, const std::array<float, 3>& hi, const Vec3& o,
                       const Vec3& inv_d, double tmax) {
   double t0 = 0, t1 = tmax;
   for (int i = 0; i < 3; ++i) {
+    if (inv_d[i] == kInf) {  // dir[i] == 0
+      if (o[i] < lo[i] || o[i] > hi[i]) return kInf;
+      continue;
+    }
     double a = (lo[i] - o[i]) * inv_d[i], b = (hi[i] - o[i]) * inv_d[i];
     if (a > b) std::swap(a, b);
     t0 = std::max(t0, a);
     t1 = std::min(t1, b);
-    if (t0 > t1) return std::numeric_limits<double>::infinity();
+    if (t0 > t1) return kInf;
   }
   return t0;
 }
+
+// Squared distance from p to a node box, summed in dot()'s order: for any q in
+// the box, the computed dot(q - p, q - p) is >= this (rounding is monotonic).
+inline double box_distance2(const std::array<float, 3>& lo, const std::array<float, 3>& hi, const Vec3& p) {
+  double g[3];
+  for (int i = 0; i < 3; ++i) {
+    double below = lo[i] - p[i], above = p[i] - hi[i];
+    g[i] = below > 0 ? below : (above > 0 ? above : 0);
+  }
+  return g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+}
+
+// A LIFO stack on the C++ stack with a heap spill: the tree's depth is not
+// bounded by a constant, and a query must never drop a node.
+template <class T>
+class NodeStack {
+ public:
+  bool empty() const { return sp_ == 0 && spill_.empty(); }
+  void push(const T& v) {
+    if (sp_ < kLocal)
+      local_[sp_++] = v;
+    else
+      spill_.push_back(v);
+  }
+  T pop() {
+    if (!spill_.empty()) {
+      T v = spill_.back();
+      spill_.pop_back();
+      return v;
+    }
+    return local_[--sp_];
+  }
+
+ private:
+  static constexpr int kLocal = 64;
+  T local_[kLocal];
+  int sp_ = 0;
+  std::vector<T> spill_;
+};
 
 }  // namespace
 
@@ -80,7 +126,7 @@ void TriangleBvh::build(const std::vector<Vec3>& positions, const std::vector<st
   }
   order_.resize(n);
   for (size_t i = 0; i < n; ++i) order_[i] = static_cast<uint32_t>(i);
-  nodes_.reserve(2 * n / 2 + 1);
+  nodes_.reserve(n + 1);
 
   // Iterative build: each job is a range of order_ and the node to fill.
   struct Job {
@@ -90,9 +136,6 @@ void TriangleBvh::build(const std::vector<Vec3>& positions, const std::vector<st
   nodes_.push_back({});
   jobs.push_back({0, 0, static_cast<uint32_t>(n)});
   constexpr int kBins = 12;
-  auto to_f = [](const Vec3& v) {
-    return std::array<float, 3>{static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
-  };
   while (!jobs.empty()) {
     Job job = jobs.back();
     jobs.pop_back();
@@ -101,14 +144,16 @@ void TriangleBvh::build(const std::vector<Vec3>& positions, const std::vector<st
       box.add(boxes[order_[i]]);
       cbox.add(centres[order_[i]]);
     }
-    // Round outward so float boxes still contain the double triangles.
-    auto lo = to_f(box.lo), hi = to_f(box.hi);
+    // Widen by far more than the rounding error of a point computed on one of
+    // the box's triangles (closest_on_triangle, a ray hit), then round outward
+    // to float, so the box holds every such point.
+    double mag = 0;
+    for (int k = 0; k < 3; ++k) mag = std::max({mag, std::abs(box.lo[k]), std::abs(box.hi[k])});
+    double margin = 1e-12 * mag;
     for (int k = 0; k < 3; ++k) {
-      lo[k] = std::nextafter(lo[k], -std::numeric_limits<float>::infinity());
-      hi[k] = std::nextafter(hi[k], std::numeric_limits<float>::infinity());
+      nodes_[job.node].lo[k] = float_down(box.lo[k] - margin);
+      nodes_[job.node].hi[k] = float_up(box.hi[k] + margin);
     }
-    nodes_[job.node].lo = lo;
-    nodes_[job.node].hi = hi;
     uint32_t count = job.end - job.begin;
     auto make_leaf = [&] {
       nodes_[job.node].first = job.begin;
@@ -123,7 +168,7 @@ void TriangleBvh::build(const std::vector<Vec3>& positions, const std::vector<st
     Vec3 ext = cbox.hi - cbox.lo;
     if (ext.y > ext[axis]) axis = 1;
     if (ext.z > ext[axis]) axis = 2;
-    if (ext[axis] <= 0) {
+    if (!(ext[axis] > 0)) {
       make_leaf();  // all centroids coincide: nothing to split on
       continue;
     }
@@ -149,7 +194,7 @@ void TriangleBvh::build(const std::vector<Vec3>& positions, const std::vector<st
       right_area[b] = acc.area();
       right_n[b] = accn;
     }
-    double best = std::numeric_limits<double>::infinity();
+    double best = kInf;
     int best_split = -1;
     Box left;
     uint32_t leftn = 0;
@@ -170,14 +215,13 @@ void TriangleBvh::build(const std::vector<Vec3>& positions, const std::vector<st
                                [&](uint32_t id) { return bin_of(id) < best_split; });
       mid = static_cast<uint32_t>(it - order_.begin());
     }
+    // Children are allocated adjacently: left = right - 1.
     uint32_t left_node = static_cast<uint32_t>(nodes_.size());
     nodes_.push_back({});
     uint32_t right_node = static_cast<uint32_t>(nodes_.size());
     nodes_.push_back({});
     nodes_[job.node].first = right_node;
     nodes_[job.node].count = 0;
-    // Children are allocated adjacently: left = right - 1 is implied below.
-    (void)left_node;
     jobs.push_back({right_node, mid, job.end});
     jobs.push_back({left_node, job.begin, mid});
   }
@@ -186,16 +230,14 @@ void TriangleBvh::build(const std::vector<Vec3>& positions, const std::vector<st
 std::optional<RayHit> TriangleBvh::intersect(const Ray& ray, double tmax) const {
   if (nodes_.empty()) return std::nullopt;
   Vec3 inv_d;
-  for (int i = 0; i < 3; ++i) inv_d[i] = ray.dir[i] != 0 ? 1.0 / ray.dir[i] : 1e300;
+  for (int i = 0; i < 3; ++i) inv_d[i] = ray.dir[i] != 0 ? 1.0 / ray.dir[i] : kInf;
   RayHit best;
   double best_t = tmax;
-  uint32_t stack[128];
-  int sp = 0;
-  if (hit_box(nodes_[0].lo, nodes_[0].hi, ray.origin, inv_d, best_t) == std::numeric_limits<double>::infinity())
-    return std::nullopt;
-  stack[sp++] = 0;
-  while (sp > 0) {
-    const Node& node = nodes_[stack[--sp]];
+  if (hit_box(nodes_[0].lo, nodes_[0].hi, ray.origin, inv_d, best_t) == kInf) return std::nullopt;
+  NodeStack<uint32_t> stack;
+  stack.push(0);
+  while (!stack.empty()) {
+    const Node& node = nodes_[stack.pop()];
     if (node.count > 0) {
       for (uint32_t i = node.first; i < node.first + node.count; ++i) {
         const Tri& tri = tris_[order_[i]];
@@ -217,8 +259,8 @@ std::optional<RayHit> TriangleBvh::intersect(const Ray& ray, double tmax) const 
     double tr = hit_box(nodes_[r].lo, nodes_[r].hi, ray.origin, inv_d, best_t);
     // Visit the nearer child first (pushed last).
     if (tl > tr) std::swap(l, r), std::swap(tl, tr);
-    if (tr != std::numeric_limits<double>::infinity() && sp < 128) stack[sp++] = r;
-    if (tl != std::numeric_limits<double>::infinity() && sp < 128) stack[sp++] = l;
+    if (tr != kInf) stack.push(r);
+    if (tl != kInf) stack.push(l);
   }
   if (best.triangle < 0) return std::nullopt;
   const Tri& tri = tris_[best.triangle];
@@ -227,6 +269,52 @@ std::optional<RayHit> TriangleBvh::intersect(const Ray& ray, double tmax) const 
   if (dot(n, ray.dir) > 0) n = -n;
   best.normal = n;
   return best;
+}
+
+std::optional<ClosestHit> TriangleBvh::closest(Vec3 p, double max_distance2) const {
+  if (nodes_.empty()) return std::nullopt;
+  ClosestHit best;
+  double best_d2 = max_distance2;
+  struct Entry {
+    uint32_t node;
+    double d2;  // the node box's squared distance
+  };
+  NodeStack<Entry> stack;
+  stack.push({0, box_distance2(nodes_[0].lo, nodes_[0].hi, p)});
+  while (!stack.empty()) {
+    Entry e = stack.pop();
+    // Equal distances are still visited: a tie may have a lower triangle id.
+    if (e.d2 > best_d2) continue;
+    const Node& node = nodes_[e.node];
+    if (node.count > 0) {
+      for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+        int id = static_cast<int>(order_[i]);
+        const Tri& tri = tris_[id];
+        Vec3 q = closest_on_triangle(p, tri.a, tri.b, tri.c);
+        Vec3 d = q - p;
+        double d2 = dot(d, d);
+        if (d2 < best_d2 || (d2 == best_d2 && best.triangle >= 0 && id < best.triangle)) {
+          best_d2 = d2;
+          best.triangle = id;
+          best.point = q;
+          best.distance2 = d2;
+        }
+      }
+      continue;
+    }
+    uint32_t r = node.first, l = node.first - 1;
+    double dl = box_distance2(nodes_[l].lo, nodes_[l].hi, p);
+    double dr = box_distance2(nodes_[r].lo, nodes_[r].hi, p);
+    if (dl > dr) std::swap(l, r), std::swap(dl, dr);
+    if (dr <= best_d2) stack.push({r, dr});
+    if (dl <= best_d2) stack.push({l, dl});
+  }
+  if (best.triangle < 0) return std::nullopt;
+  return best;
+}
+
+size_t TriangleBvh::memory_bytes() const {
+  return nodes_.capacity() * sizeof(Node) + order_.capacity() * sizeof(uint32_t) + tris_.capacity() * sizeof(Tri);
 }
 
 int TriangleBvh::depth() const {
@@ -245,4 +333,4 @@ int TriangleBvh::depth() const {
   return deepest;
 }
 
-}  // namespace crackkit::view
+}  // namespace crackkit
