@@ -6,7 +6,8 @@
 // baseline (CGAL corefine_and_compute_intersection of the whole target with
 // each volume + the difference with the hull) in the same run, as a ratio.
 // Then the fitted scaling exponent in n (least squares of log t on log n over
-// 10k..1M) per pattern.
+// 10k..1M) per pattern, and issue 11's targets on these synthetic patterns
+// (the shipped library's are in bench_fracture_library.cpp).
 //
 // Environment: CRACKKIT_BENCH_MAX_TRIS (default 1100000) skips larger spheres;
 // CRACKKIT_BENCH_NAIVE_MAX_TRIS (default 120000) skips the naive baseline above
@@ -26,64 +27,14 @@
 #include <vector>
 
 #include "../tests/unit/fracture/fracture_fixtures.hpp"
+#include "bench_meshes.hpp"
+#include "bench_reflect.hpp"
 #include "crackkit/fracture.hpp"
 
 using namespace crackkit;
+using bench_meshes::geodesic_sphere;
 
 namespace {
-
-// Class I geodesic sphere: every icosahedron face cut into f^2 triangles.
-Mesh geodesic_sphere(int f) {
-  const double t = (1 + std::sqrt(5.0)) / 2;
-  std::vector<Vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<std::array<int, 3>> faces = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                                           {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                           {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                                           {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  Mesh m;
-  m.materials.push_back({"surface", {0.7, 0.7, 0.7, 1}, ""});
-  for (Vec3& p : v) p = normalized(p);
-  // Grid points of neighbouring faces meet on their shared edges; they are
-  // welded by position quantised far below the spacing.
-  struct KeyHash {
-    size_t operator()(const std::array<int64_t, 3>& k) const {
-      uint64_t h = static_cast<uint64_t>(k[0]) * 0x9E3779B97F4A7C15ULL;
-      h ^= static_cast<uint64_t>(k[1]) * 0xC2B2AE3D27D4EB4FULL + (h << 6) + (h >> 2);
-      h ^= static_cast<uint64_t>(k[2]) * 0x165667B19E3779F9ULL + (h << 6) + (h >> 2);
-      return static_cast<size_t>(h);
-    }
-  };
-  std::unordered_map<std::array<int64_t, 3>, uint32_t, KeyHash> index;
-  auto vertex = [&](Vec3 q) {
-    std::array<int64_t, 3> key{std::llround(q.x * 1e9), std::llround(q.y * 1e9), std::llround(q.z * 1e9)};
-    auto it = index.find(key);
-    if (it != index.end()) return it->second;
-    Vec3 p = normalized(q);
-    uint32_t id = static_cast<uint32_t>(m.positions.size());
-    m.positions.push_back(p);
-    m.normals.push_back(p);
-    m.uvs.push_back({0.5 + std::atan2(p.y, p.x) / (2 * M_PI), 0.5 - std::asin(std::clamp(p.z, -1.0, 1.0)) / M_PI});
-    index.emplace(key, id);
-    return id;
-  };
-  for (const auto& c : faces) {
-    Vec3 A = v[c[0]], B = v[c[1]], C = v[c[2]];
-    auto P = [&](int i, int j) { return vertex(A + (B - A) * (double(i) / f) + (C - A) * (double(j) / f)); };
-    for (int j = 0; j < f; ++j)
-      for (int i = 0; i + j < f; ++i) {
-        m.triangles.push_back({P(i, j), P(i + 1, j), P(i, j + 1)});
-        if (i + j + 1 < f) m.triangles.push_back({P(i + 1, j), P(i + 1, j + 1), P(i, j + 1)});
-      }
-  }
-  // Orient outwards (the construction's winding depends on the corner order).
-  for (auto& tr : m.triangles) {
-    Vec3 a = m.positions[tr[0]], b = m.positions[tr[1]], c = m.positions[tr[2]];
-    if (dot(cross(b - a, c - a), a + b + c) < 0) std::swap(tr[1], tr[2]);
-  }
-  m.tri_material.assign(m.triangles.size(), 0);
-  return m;
-}
 
 double thread_cpu_s() {
   timespec ts{};
@@ -109,7 +60,7 @@ struct Row {
   double t = 0, t_naive = -1, cpu = 0, cpu_naive = -1;
   long rss = 0;
   size_t pieces = 0;
-  FractureStats st;
+  std::vector<std::pair<std::string, double>> stats;  // every numeric FractureStats field
 };
 std::vector<Row> g_rows;
 
@@ -136,7 +87,8 @@ void run_case(benchmark::State& state, int freq, int vols) {
     row.cpu = thread_cpu_s() - c0;
     row.t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     row.pieces = r.pieces.size();
-    row.st = r.stats;
+    row.stats.clear();
+    bench_reflect::numeric_fields(r.stats, row.stats);
     benchmark::DoNotOptimize(r.pieces.data());
   }
   row.rss = peak_rss_mb();
@@ -180,9 +132,8 @@ int main(int argc, char** argv) {
 
   std::printf("\nfracture: icosphere x radial pattern, one fracture() call, one core\n");
   std::printf("wall = elapsed, cpu = this thread's CPU time (the machine is shared: cpu is the fair figure)\n");
-  std::printf("%9s %5s %7s %9s %9s %12s %7s %10s %10s %9s  | split: %6s %6s %8s %8s %8s\n", "triangles", "vols",
-              "pieces", "wall_ms", "cpu_ms", "tri_per_cpu_s", "rss_MB", "naive_cpu", "naive_wall", "cpu_ratio",
-              "select", "build", "corefine", "classify", "assemble");
+  std::printf("%9s %5s %7s %9s %9s %12s %7s %10s %10s %9s\n", "triangles", "vols", "pieces", "wall_ms", "cpu_ms",
+              "tri_per_cpu_s", "rss_MB", "naive_cpu", "naive_wall", "cpu_ratio");
   for (const Row& r : g_rows) {
     char naive[32] = "skipped", nwall[32] = "skipped", ratio[32] = "-";
     if (r.t_naive > 0) {
@@ -190,11 +141,36 @@ int main(int argc, char** argv) {
       std::snprintf(nwall, sizeof nwall, "%.1f", r.t_naive * 1e3);
       std::snprintf(ratio, sizeof ratio, "%.1fx", r.cpu_naive / r.cpu);
     }
-    std::printf("%9zu %5d %7zu %9.2f %9.2f %12.0f %7ld %10s %10s %9s  | ms:    %6.1f %6.1f %8.1f %8.1f %8.1f\n", r.tris,
-                r.vols, r.pieces, r.t * 1e3, r.cpu * 1e3, r.tris / r.cpu, r.rss, naive, nwall, ratio, r.st.seconds_select * 1e3,
-                r.st.seconds_build * 1e3, r.st.seconds_corefine * 1e3, r.st.seconds_classify * 1e3,
-                r.st.seconds_assemble * 1e3);
+    std::printf("%9zu %5d %7zu %9.2f %9.2f %12.0f %7ld %10s %10s %9s\n", r.tris, r.vols, r.pieces, r.t * 1e3,
+                r.cpu * 1e3, r.tris / r.cpu, r.rss, naive, nwall, ratio);
   }
+  // Where the time goes: every field FractureStats has (bench_reflect.hpp:
+  // no field is named here, so the table follows src/fracture's stats as they change).
+  std::vector<std::string> names;
+  for (const Row& r : g_rows)
+    for (const auto& kv : r.stats)
+      if (std::find(names.begin(), names.end(), kv.first) == names.end()) names.push_back(kv.first);
+  auto label = [](std::string k) {
+    size_t at = k.find("seconds_");
+    if (at != std::string::npos) k.erase(at, 8), k += "_ms";
+    return k;
+  };
+  std::printf("\nFractureStats per case, every field (seconds_X as X_ms)\n%9s %5s", "triangles", "vols");
+  for (const std::string& k : names) std::printf(" %*s", std::max<int>(9, static_cast<int>(label(k).size())), label(k).c_str());
+  std::printf("\n");
+  for (const Row& r : g_rows) {
+    std::printf("%9zu %5d", r.tris, r.vols);
+    for (const std::string& k : names) {
+      int w = std::max<int>(9, static_cast<int>(label(k).size()));
+      double v = -1;
+      for (const auto& kv : r.stats)
+        if (kv.first == k) v = kv.second;
+      if (k.find("seconds_") != std::string::npos) std::printf(" %*.2f", w, v * 1e3);
+      else std::printf(" %*.0f", w, v);
+    }
+    std::printf("\n");
+  }
+  double exp32 = -1;
   for (int vols : {8, 32, 64}) {
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     int n = 0;
@@ -203,9 +179,26 @@ int main(int argc, char** argv) {
         double x = std::log(static_cast<double>(r.tris)), y = std::log(r.cpu);
         sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
       }
-    if (n >= 2)
-      std::printf("scaling exponent of cpu time (10k..%s, %d volumes): %.3f\n", max_tris >= 1e6 ? "1M" : "max", vols,
-                  (n * sxy - sx * sy) / (n * sxx - sx * sx));
+    if (n >= 2) {
+      double e = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+      std::printf("scaling exponent of cpu time (10k..%s, %d volumes): %.3f\n", max_tris >= 1e6 ? "1M" : "max", vols, e);
+      if (vols == 32 && max_tris >= 1e6) exp32 = e;
+    }
   }
+  // Issue 11's targets on the synthetic patterns (the shipped ones are in
+  // bench_fracture_library); a miss is reported, never an exit status.
+  double ratio32 = -1;
+  for (const Row& r : g_rows)
+    if (r.vols == 32 && r.tris > 90000 && r.tris < 110000 && r.cpu_naive > 0) ratio32 = r.cpu_naive / r.cpu;
+  auto verdict = [](bool measured, bool pass) { return !measured ? "not measured" : pass ? "PASS" : "MISS"; };
+  std::printf("\n");
+  if (ratio32 > 0)
+    std::printf("target [synthetic radial] naive per-volume baseline / fracture at 100k x 32, cpu: measured %.1fx, limit >= 20x: %s\n",
+                ratio32, verdict(true, ratio32 >= 20));
+  else
+    std::printf("target [synthetic radial] naive per-volume baseline / fracture at 100k x 32, cpu: measured -, limit >= 20x: %s\n",
+                verdict(false, false));
+  std::printf("target [synthetic radial] scaling exponent 10k..1M, 32 volumes, cpu: measured %s, limit <= 1.1: %s\n",
+              exp32 > 0 ? std::to_string(exp32).substr(0, 5).c_str() : "-", verdict(exp32 > 0, exp32 <= 1.1));
   return 0;
 }

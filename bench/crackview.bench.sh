@@ -4,11 +4,15 @@
 #     triangles), static, then cracked by a 14 x 14 (196-volume) pattern and
 #     animated: median frame times and their ratio (target: animated <= 1.2x
 #     static, since a frame only sets one model matrix per piece);
-#  2. the bundled plate: time from Crack to the first animated frame (target
-#     16 ms; it includes the in-process fracture), with the library from
-#     `make lib` when it exists ($LIBRARY, default out/lib/library.json), else
-#     the hand-made grid pattern of the crackview tests.
-# Figures go to stdout and $OUTDIR/crackview.txt (bench/run.sh tees them).
+#  2. the bundled plate: time from Crack to the first animated frame, with its
+#     fracture part (crack_to_first_frame_ms ... (fracture ...)), with the
+#     library of `make bench` / `make lib` ($LIBRARY, which bench/run.sh sets;
+#     default out/lib/library.json), else the hand-made grid pattern of the
+#     crackview tests. Targets (issue 11): fracture <= 8 ms, crack to first
+#     frame <= 33 ms.
+# Figures go to stdout and $OUTDIR/crackview.txt (bench/run.sh tees them),
+# with one "target ...: measured X, limit Y: PASS/MISS" line per target; a miss
+# is reported, not an exit status.
 set -euo pipefail
 BIN=${BIN:-build/bin}
 OUTDIR=${OUTDIR:-out/bench}
@@ -25,14 +29,36 @@ make_pattern "$work/grid6" 6
 run_bench() {  # label, args...
   local label=$1
   shift
-  shot --bench --frames "$FRAMES" "$@" >"$work/out.txt" || { echo "$label: crackview failed"; return 1; }
-  sed "s/^/$label /" "$work/out.txt"
+  shot --bench --frames "$FRAMES" "$@" >"$work/$label.txt" || { echo "$label: crackview failed"; return 1; }
+  sed "s/^/$label /" "$work/$label.txt"
+}
+
+# target NAME MEASURED LIMIT UNIT [le|ge]: one target line (an empty MEASURED: not measured).
+target() {
+  local name=$1 x=$2 limit=$3 unit=$4 op=${5:-le} verdict
+  if [ -z "$x" ]; then
+    echo "target $name: measured -, limit $limit$unit: not measured"
+    return
+  fi
+  if awk -v x="$x" -v l="$limit" -v op="$op" 'BEGIN { exit !(op == "le" ? x <= l : x >= l) }'; then verdict=PASS; else verdict=MISS; fi
+  echo "target $name: measured $x$unit, limit $limit$unit: $verdict"
 }
 
 echo "crackview under $(xvfb-run -a glxinfo -B 2>/dev/null | sed -n 's/^OpenGL renderer string: //p' | head -1), $FRAMES frames each"
-run_bench slab1M --slab 500 --library "$work/grid14/library.json" --impact 0,0.05,0 --crack --hide-pattern --samples 0
+slab_ok=1
+run_bench slab1M --slab 500 --library "$work/grid14/library.json" --impact 0,0.05,0 --crack --hide-pattern --samples 0 || slab_ok=0
 plate=$src/data/meshes/plate.obj
 lib=${LIBRARY:-$src/out/lib/library.json}
 [ -f "$lib" ] || lib=$work/grid6/library.json
 echo "plate library: ${lib#$src/}"
-run_bench plate "$plate" --library "$lib" --impact 0.2,0.1,0.1 --crack --hide-pattern --samples 0
+plate_ok=0
+run_bench plate "$plate" --library "$lib" --impact 0.2,0.1,0.1 --crack --hide-pattern --samples 0 || plate_ok=1
+# "crack_to_first_frame_ms 530.1 (fracture 505.2, pieces to GPU + bodies ..., first frame ...)"
+c2f=$(sed -n 's/^crack_to_first_frame_ms \([0-9.]*\) .*/\1/p' "$work/plate.txt" 2>/dev/null | head -1)
+frac=$(sed -n 's/^crack_to_first_frame_ms .*(fracture \([0-9.]*\),.*/\1/p' "$work/plate.txt" 2>/dev/null | head -1)
+ratio=$(sed -n 's/^animated_over_static \([0-9.]*\).*/\1/p' "$work/slab1M.txt" 2>/dev/null | head -1)
+echo
+target "crackview plate: fracture in process (crackview's Crack)" "$frac" 8 " ms"
+target "crackview plate: crack to first frame under Xvfb/llvmpipe" "$c2f" 33 " ms"
+target "crackview slab1M: animated / static median frame time" "$ratio" 1.2 "x"
+[ "$slab_ok" = 1 ] && [ "$plate_ok" = 0 ]
