@@ -44,9 +44,13 @@ endif
 test: build
 	$(TEST_ENV) ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 1500
 
+# Benchmarks (docs/bench.md): bench/run.sh first brings the shipped library up
+# to date in $(OUT)/bench/lib (the `make lib` rules), then runs bench/bench_*
+# and bench/*.bench.sh; figures and issue targets go to $(OUT)/bench/. Never
+# part of `make test`; a missed target is reported, not an error.
 bench: build
 	@mkdir -p $(OUT)/bench
-	bash bench/run.sh $(BIN) $(OUT)/bench
+	BENCH_JOBS=$(JOBS) bash bench/run.sh $(BIN) $(OUT)/bench
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
