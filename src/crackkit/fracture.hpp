@@ -54,6 +54,12 @@ struct FractureOptions {
   double min_piece_volume = 0;              // smaller pieces merge into a neighbour
   // Open targets are always split without caps; closed ones get caps unless this is false.
   bool caps = true;
+  // How the target is cut: OnePass (the default: one exact pass over the
+  // pattern's walls, src/fracture/split.cpp) or Corefine (one CGAL
+  // corefinement per volume, the older and slower path, kept as the reference
+  // the tests compare with).
+  enum class Split { OnePass, Corefine };
+  Split split = Split::OnePass;
 };
 
 // A point on the target's surface.
@@ -136,7 +142,12 @@ struct Piece {
   double mass = 0;         // density * volume (open targets: density * area)
   Vec3 centroid;           // of the solid (closed) or of the surface (open)
   Vec3 velocity;           // initial velocity, world units per second (see fracture())
-  bool closed = false;     // closed 2-manifold (always true for closed targets; tests check)
+  // Closed, oriented 2-manifold by position: after welding vertices by their
+  // coordinates (as doubles, and as the floats a glTF stores re-centred at
+  // the centroid) every edge is used exactly twice, once each way, and no
+  // triangle has zero area (crackkit/manifold.hpp). Open targets: the same
+  // without "exactly twice" (at most twice).
+  bool closed = false;
 };
 
 // Two pieces that share an interface (cap faces on the same wall).
@@ -148,10 +159,18 @@ struct Adjacency {
 struct FractureStats {
   size_t target_triangles = 0, output_triangles = 0;
   size_t volumes_hit = 0;         // pattern volumes that cut the target
+  size_t wall_triangles = 0;      // distinct wall triangles of the placed pattern
+  size_t cut_target = 0, cut_walls = 0, new_points = 0;  // one-pass split: re-triangulated triangles, crossing points
+  int nudges = 0;                 // times the pattern was moved off a special position (docs/fracture.md)
   double seconds_split = 0, seconds_total = 0;
-  // Where the split's time goes: box selection, building CGAL meshes (and the
-  // point-in-target tree), corefinement, region classification, assembly.
-  double seconds_select = 0, seconds_build = 0, seconds_corefine = 0, seconds_classify = 0, seconds_assemble = 0;
+  // Where the time goes. One-pass split: placing the walls, box selection,
+  // exact predicates and crossing points (intersect), re-triangulation, labels
+  // of the uncut parts, parts (assemble); then pieces (attributes, islands,
+  // measures, interfaces). Corefine split: select, build (CGAL meshes and the
+  // point-in-target tree), corefine, classify, assemble.
+  double seconds_place = 0, seconds_select = 0, seconds_intersect = 0, seconds_triangulate = 0, seconds_label = 0,
+         seconds_assemble = 0, seconds_pieces = 0;
+  double seconds_build = 0, seconds_corefine = 0, seconds_classify = 0;
 };
 
 struct FractureResult {

@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "crackkit/vec.hpp"
@@ -45,6 +46,56 @@ struct SplitTimings {
 // point-in-target tests (caps need it).
 std::vector<SplitPart> split_by_volumes(const GeoMesh& target, bool target_closed, bool caps,
                                         const std::vector<SplitVolume>& volumes, SplitTimings* timings = nullptr);
+
+// ---------------------------------------------------------------------------
+// The one-pass split (split.cpp): the target cut once against the pattern's
+// walls, each shared wall taken once.
+
+// The pattern's walls: every distinct triangle of the placed volumes once.
+struct Walls {
+  GeoMesh mesh;  // oriented outward from cells[t][0]
+  // Per triangle: {the cell behind it, the cell in front of it}; -1 = outside
+  // every cell (the triangle is on the pattern's hull).
+  std::vector<std::array<int, 2>> cells;
+  int cell_count = 0;
+};
+
+// Thrown by split_by_walls when the placed pattern is not in general position
+// with the target (an exact predicate is zero: a vertex on a wall's plane, an
+// edge through a wall's edge), or when a new vertex rounds onto another one.
+// The caller moves the pattern by a tiny amount and cuts again.
+struct NotGeneralPosition {
+  std::string what;
+};
+
+struct SplitCounts {
+  size_t pairs = 0;        // target x wall triangle pairs whose boxes meet
+  size_t segments = 0;     // target ∩ wall segments
+  size_t new_points = 0;   // crossing points
+  size_t cut_target = 0;   // target triangles re-triangulated
+  size_t cut_walls = 0;    // wall triangles re-triangulated (caps)
+};
+
+struct OnePassTimings {
+  double select = 0;       // boxes, pairs
+  double intersect = 0;    // exact predicates, crossing points, segments
+  double triangulate = 0;  // constrained Delaunay of every cut triangle
+  double label = 0;        // cells of untouched triangles and walls
+  double assemble = 0;     // parts
+};
+
+// Parts as split_by_volumes gives them: part.volume = the cell (0 ..
+// cell_count - 1) or cell_count for the target outside every cell; caps
+// (src < 0, -(1 + wall triangle)) where `caps` and the target is closed.
+// Exact: every decision is an exact orientation predicate on the input
+// doubles (CGAL's filtered Epick predicates); only the crossing points
+// themselves are rounded. Throws NotGeneralPosition (see above).
+std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed, bool caps, const Walls& walls,
+                                      OnePassTimings* timings = nullptr, SplitCounts* counts = nullptr);
+
+// Whether the target intersects itself (CGAL PMP::does_self_intersect): the
+// diagnosis when split_by_walls cannot find a consistent cut.
+bool self_intersects(const GeoMesh& target);
 
 // Naive baseline (bench, cross-check): corefine_and_compute_intersection of the
 // whole target with each volume (keep_inside) or corefine_and_compute_difference

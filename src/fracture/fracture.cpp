@@ -15,6 +15,7 @@
 #include "crackkit/error.hpp"
 #include "crackkit/fracture_split.hpp"
 #include "crackkit/geometry.hpp"
+#include "crackkit/manifold.hpp"
 #include "crackkit/rng.hpp"
 
 namespace crackkit {
@@ -290,7 +291,6 @@ void measure(Work& w, bool closed_target, double density) {
     acc += (a + b + c) * v;
     aacc += (a + b + c) * (area / 3);
   }
-  pc.closed = topology(g) == Topo::Closed;
   if (closed_target) {
     pc.volume = vol6 / 6;
     pc.centroid = vol6 != 0 ? ref + acc / (4 * vol6) : ref;
@@ -300,6 +300,11 @@ void measure(Work& w, bool closed_target, double density) {
     pc.centroid = pc.area > 0 ? ref + aacc / pc.area : ref;
     pc.mass = density * pc.area;
   }
+  // Closed as an engine sees it: welded by position, as doubles and as the
+  // floats a glTF stores (re-centred at the centroid, as the writer does).
+  auto ok = [&](const PositionTopology& t) { return closed_target ? t.closed() : t.open_clean(); };
+  pc.closed = ok(topology_by_position(g.points, g.tris)) &&
+              ok(topology_by_position(g.points, g.tris, true, pc.centroid));
 }
 
 Work concat(const Work& a, const Work& b) {
@@ -545,10 +550,120 @@ FractureResult assemble(const std::vector<SplitPart>& parts, const Source& src, 
 
 }  // namespace
 
+namespace {
+
+double secs_since(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+
+// The placed pattern's walls, each once, with the cells on its two sides;
+// refuses volumes that do not tile a closed region. `box` grows by every
+// placed point.
+Walls place_walls(const Pattern& pattern, const Placement& pl, Bounds& box) {
+  Walls w;
+  w.cell_count = static_cast<int>(pattern.volumes.size());
+  std::unordered_map<Vec3, uint32_t, PosHash> at;
+  struct TriHash {
+    size_t operator()(const std::array<uint32_t, 3>& k) const {
+      uint64_t h = (static_cast<uint64_t>(k[0]) * 0x9E3779B97F4A7C15ULL) ^ (static_cast<uint64_t>(k[1]) << 21) ^
+                   (static_cast<uint64_t>(k[2]) * 0xC2B2AE3D27D4EB4FULL);
+      return static_cast<size_t>(h ^ (h >> 29));
+    }
+  };
+  std::unordered_map<std::array<uint32_t, 3>, uint32_t, TriHash> seen;
+  const std::string not_tiling = "the crack volumes do not tile a closed region (their shared walls differ)";
+  for (size_t v = 0; v < pattern.volumes.size(); ++v) {
+    const Mesh& m = pattern.volumes[v].mesh;
+    std::vector<uint32_t> id(m.positions.size());
+    for (size_t i = 0; i < m.positions.size(); ++i) {
+      Vec3 p = pl.to_world(m.positions[i]);
+      auto [it, fresh] = at.try_emplace(p, static_cast<uint32_t>(w.mesh.points.size()));
+      if (fresh) {
+        w.mesh.points.push_back(p);
+        for (int k = 0; k < 3; ++k) box.lo[k] = std::min(box.lo[k], p[k]), box.hi[k] = std::max(box.hi[k], p[k]);
+      }
+      id[i] = it->second;
+    }
+    for (const auto& t : m.triangles) {
+      std::array<uint32_t, 3> tri{id[t[0]], id[t[1]], id[t[2]]};
+      if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+        fail_input(pattern.path, "crack volume " + std::to_string(pattern.volumes[v].id) + " has a degenerate triangle");
+      std::array<uint32_t, 3> key = tri;
+      std::sort(key.begin(), key.end());
+      auto [it, fresh] = seen.try_emplace(key, static_cast<uint32_t>(w.mesh.tris.size()));
+      if (fresh) {
+        w.mesh.tris.push_back(tri);
+        w.cells.push_back({static_cast<int>(v), -1});
+        continue;
+      }
+      // The other side of a wall: the same corners in the opposite order, another volume.
+      auto& c = w.cells[it->second];
+      const auto& o = w.mesh.tris[it->second];
+      bool opposite = (o[0] == tri[0] && o[1] == tri[2] && o[2] == tri[1]) ||
+                      (o[0] == tri[1] && o[1] == tri[0] && o[2] == tri[2]) ||
+                      (o[0] == tri[2] && o[1] == tri[1] && o[2] == tri[0]);
+      if (c[1] != -1 || c[0] == static_cast<int>(v) || !opposite) fail_input(pattern.path, not_tiling);
+      c[1] = static_cast<int>(v);
+    }
+  }
+  GeoMesh hull;  // indices are all topology() reads
+  for (size_t t = 0; t < w.mesh.tris.size(); ++t)
+    if (w.cells[t][1] < 0) hull.tris.push_back(w.mesh.tris[t]);
+  if (topology(hull) != Topo::Closed) fail_input(pattern.path, not_tiling);
+  return w;
+}
+
+// Pattern volumes in world space, and their hull (the faces no two volumes
+// share) as a last volume kept outside: what the corefine split and the naive
+// baseline take. `box` grows by every placed point.
+std::vector<SplitVolume> place_volumes(const Pattern& pattern, const Placement& pl, Bounds& box) {
+  Walls walls = place_walls(pattern, pl, box);
+  std::vector<SplitVolume> vols(pattern.volumes.size() + 1);
+  std::vector<std::vector<uint32_t>> local(vols.size(), std::vector<uint32_t>(walls.mesh.points.size(), UINT32_MAX));
+  auto add = [&](size_t v, std::array<uint32_t, 3> t) {
+    GeoMesh& g = vols[v].mesh;
+    for (uint32_t& i : t) {
+      if (local[v][i] == UINT32_MAX) {
+        local[v][i] = static_cast<uint32_t>(g.points.size());
+        g.points.push_back(walls.mesh.points[i]);
+      }
+      i = local[v][i];
+    }
+    g.tris.push_back(t);
+  };
+  // Each volume's triangles in its own order: the walls, then the other side of the shared ones.
+  const size_t hull = pattern.volumes.size();
+  for (size_t w = 0; w < walls.mesh.tris.size(); ++w) {
+    const auto& t = walls.mesh.tris[w];
+    add(static_cast<size_t>(walls.cells[w][0]), t);
+    int front = walls.cells[w][1];
+    add(front < 0 ? hull : static_cast<size_t>(front), {t[0], t[2], t[1]});
+  }
+  vols[hull].keep_inside = false;
+  // The hull keeps the walls' outward orientation (the corefine split flips its caps).
+  for (auto& t : vols[hull].mesh.tris) std::swap(t[1], t[2]);
+  return vols;
+}
+
+// The k-th move of a placement off a special position (split_by_walls): a
+// translation by k millionths of the pattern's width along a fixed direction
+// no mesh is likely to align with. k = 0: the placement itself.
+Placement nudged(const Placement& pl, int k) {
+  if (k == 0) return pl;
+  static const Vec3 dirs[4] = {{0.5377, 0.8231, 0.1823}, {-0.7071, 0.3162, 0.6325}, {0.2673, -0.5345, 0.8018},
+                               {-0.4472, -0.8944, 0.0123}};
+  Placement p = pl;
+  p.origin = pl.origin + normalized(dirs[(k - 1) % 4]) * (pl.scale_xy * 1e-6 * k);
+  return p;
+}
+
+constexpr int kMaxNudges = 8;
+
+}  // namespace
+
 FractureResult fracture(const Mesh& target, const Pattern& pattern, const Placement& pl, const FractureOptions& opt) {
   auto t0 = Clock::now();
   if (target.triangles.empty()) fail_input("", "the target has no triangles");
   if (!(opt.density > 0)) fail_usage("--density: must be positive");
+  if (pattern.volumes.empty()) fail_input(pattern.path, "the pattern has no volumes");
   Source src = prepare_source(target, pl);
   size_t bad = 0;
   Topo topo = topology(src.geo, &bad);
@@ -557,94 +672,87 @@ FractureResult fracture(const Mesh& target, const Pattern& pattern, const Placem
                        " non-manifold, doubly used or degenerate edges/triangles); repair it (e.g. meshfix, "
                        "CGAL PMP::repair_polygon_soup) first");
   bool closed = topo == Topo::Closed;
-  std::vector<std::string> warnings;
   if (closed && geo_volume(src.geo) < 0) {
     fail_input("", "the target is closed but inside out (negative volume): flip its triangles first");
   }
-
-  // Pattern volumes in world space, and their hull (faces no two volumes share).
-  std::vector<SplitVolume> vols;
-  std::vector<int> ids;
-  std::unordered_map<std::string, int> face_count;
-  auto face_key = [](Vec3 a, Vec3 b, Vec3 c) {
-    std::array<Vec3, 3> v{a, b, c};
-    std::sort(v.begin(), v.end(), [](Vec3 p, Vec3 q) {
-      return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
-    });
-    std::string k(72, '\0');
-    std::memcpy(k.data(), v.data(), 72);
-    return k;
-  };
-  Bounds pb;
-  for (const PatternVolume& pv : pattern.volumes) {
-    SplitVolume sv;
-    sv.mesh = weld(pv.mesh);
-    for (Vec3& p : sv.mesh.points) p = pl.to_world(p);
-    for (const auto& t : sv.mesh.tris) face_count[face_key(sv.mesh.points[t[0]], sv.mesh.points[t[1]], sv.mesh.points[t[2]])]++;
-    Bounds b = bounds_of(sv.mesh.points);
-    for (int k = 0; k < 3; ++k) pb.lo[k] = std::min(pb.lo[k], b.lo[k]), pb.hi[k] = std::max(pb.hi[k], b.hi[k]);
-    vols.push_back(std::move(sv));
-    ids.push_back(pv.id);
-  }
-  if (vols.empty()) fail_input(pattern.path, "the pattern has no volumes");
-  SplitVolume hull;
-  hull.keep_inside = false;
-  {
-    std::unordered_map<Vec3, uint32_t, PosHash> idx;
-    for (const SplitVolume& v : vols)
-      for (const auto& t : v.mesh.tris) {
-        const Vec3 a = v.mesh.points[t[0]], b = v.mesh.points[t[1]], c = v.mesh.points[t[2]];
-        if (face_count[face_key(a, b, c)] != 1) continue;
-        std::array<uint32_t, 3> o{};
-        for (int k = 0; k < 3; ++k) {
-          Vec3 p = v.mesh.points[t[k]];
-          auto [it, fresh] = idx.try_emplace(p, static_cast<uint32_t>(hull.mesh.points.size()));
-          if (fresh) hull.mesh.points.push_back(p);
-          o[k] = it->second;
-        }
-        hull.mesh.tris.push_back(o);
-      }
-    if (topology(hull.mesh) != Topo::Closed)
-      fail_input(pattern.path, "the crack volumes do not tile a closed region (their shared walls differ)");
-  }
-  vols.push_back(std::move(hull));
+  const Bounds tb = bounds_of(src.geo.points);
+  std::vector<int> ids;  // part.volume -> pattern volume id; the rest (last) -1
+  for (const PatternVolume& pv : pattern.volumes) ids.push_back(pv.id);
   ids.push_back(-1);
 
-  Bounds tb = bounds_of(src.geo.points);
   FractureResult r;
-  SplitTimings timings;
-  auto ts = Clock::now();
-  std::vector<SplitPart> parts;
-  if (overlap(tb, pb)) parts = split_by_volumes(src.geo, closed, opt.caps, vols, &timings);
-  double split_s = std::chrono::duration<double>(Clock::now() - ts).count();
-  size_t hit = 0;
-  for (const SplitPart& p : parts) hit += vols[p.volume].keep_inside ? 1 : 0;
-  if (hit == 0) {
-    r.closed_target = closed;
-    r.pattern_missed = true;
-    Piece p;
-    p.mesh = target;
-    p.source_volume = -1;
-    Work w;
-    w.piece = p;
-    w.geo = src.geo;
-    w.cap.assign(src.geo.tris.size(), 0);
-    measure(w, closed, opt.density);
-    r.pieces.push_back(w.piece);
-    r.warnings.push_back("the pattern misses the target: one piece, the target unchanged");
-  } else {
-    r = assemble(parts, src, pl, opt, ids, closed, 0);
+  for (int attempt = 0;; ++attempt) {
+    const Placement p = nudged(pl, attempt);
+    FractureStats st;
+    st.nudges = attempt;
+    Bounds pb;
+    std::vector<SplitPart> parts;
+    auto tp = Clock::now();
+    if (opt.split == FractureOptions::Split::Corefine) {
+      std::vector<SplitVolume> vols = place_volumes(pattern, p, pb);
+      st.seconds_place = secs_since(tp);
+      auto ts = Clock::now();
+      SplitTimings tm;
+      if (overlap(tb, pb)) parts = split_by_volumes(src.geo, closed, opt.caps, vols, &tm);
+      st.seconds_split = secs_since(ts);
+      st.seconds_select = tm.select, st.seconds_build = tm.build, st.seconds_corefine = tm.corefine;
+      st.seconds_classify = tm.classify, st.seconds_assemble = tm.assemble;
+    } else {
+      Walls walls = place_walls(pattern, p, pb);
+      st.wall_triangles = walls.mesh.tris.size();
+      st.seconds_place = secs_since(tp);
+      auto ts = Clock::now();
+      OnePassTimings tm;
+      SplitCounts ct;
+      if (overlap(tb, pb)) {
+        try {
+          parts = split_by_walls(src.geo, closed, opt.caps, walls, &tm, &ct);
+        } catch (const NotGeneralPosition& e) {
+          if (attempt < kMaxNudges) continue;
+          if (self_intersects(src.geo))
+            fail_input("", "the target self-intersects where the cracks cut it (repair it first, e.g. with PMP::autorefine)");
+          fail_input("", "cannot cut the target: the pattern is still in special position after " +
+                             std::to_string(kMaxNudges) + " moves (" + e.what + ")");
+        }
+      }
+      st.seconds_split = secs_since(ts);
+      st.seconds_select = tm.select, st.seconds_intersect = tm.intersect, st.seconds_triangulate = tm.triangulate;
+      st.seconds_label = tm.label, st.seconds_assemble = tm.assemble;
+      st.cut_target = ct.cut_target, st.cut_walls = ct.cut_walls, st.new_points = ct.new_points;
+    }
+    auto tpc = Clock::now();
+    size_t hit = 0;
+    for (const SplitPart& part : parts) hit += ids[part.volume] >= 0 ? 1 : 0;
+    if (hit == 0) {
+      r = FractureResult{};
+      r.closed_target = closed;
+      r.pattern_missed = true;
+      Work w;
+      w.piece.mesh = target;
+      w.piece.source_volume = -1;
+      w.geo = src.geo;
+      w.cap.assign(src.geo.tris.size(), 0);
+      measure(w, closed, opt.density);
+      r.pieces.push_back(w.piece);
+      r.warnings.push_back("the pattern misses the target: one piece, the target unchanged");
+    } else {
+      r = assemble(parts, src, p, opt, ids, closed, 0);
+    }
+    st.seconds_pieces = secs_since(tpc);
+    st.output_triangles = r.stats.output_triangles;
+    st.volumes_hit = hit;
+    st.target_triangles = target.triangles.size();
+    r.stats = st;
+    size_t open = 0;
+    for (const Piece& pc : r.pieces) open += pc.closed ? 0 : 1;
+    // A piece that rounding left open (two new points on one float, say): move and cut again.
+    if (open == 0 || r.pattern_missed || attempt == kMaxNudges || opt.split == FractureOptions::Split::Corefine) {
+      if (open > 0 && !r.pattern_missed)
+        r.warnings.push_back(std::to_string(open) + " piece(s) are not closed 2-manifolds after welding by position");
+      break;
+    }
   }
-  for (const std::string& w : warnings) r.warnings.push_back(w);
-  r.stats.target_triangles = target.triangles.size();
-  r.stats.volumes_hit = hit;
-  r.stats.seconds_split = split_s;
-  r.stats.seconds_select = timings.select;
-  r.stats.seconds_build = timings.build;
-  r.stats.seconds_corefine = timings.corefine;
-  r.stats.seconds_classify = timings.classify;
-  r.stats.seconds_assemble = timings.assemble;
-  r.stats.seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();
+  r.stats.seconds_total = secs_since(t0);
   return r;
 }
 
@@ -708,41 +816,8 @@ FractureResult fracture_again(const FractureResult& previous, const Pattern& pat
 }
 
 std::vector<double> fracture_naive_volumes(const Mesh& target, const Pattern& pattern, const Placement& pl) {
-  GeoMesh t = weld(target);
-  std::vector<SplitVolume> vols;
-  for (const PatternVolume& pv : pattern.volumes) {
-    SplitVolume sv;
-    sv.mesh = weld(pv.mesh);
-    for (Vec3& p : sv.mesh.points) p = pl.to_world(p);
-    vols.push_back(std::move(sv));
-  }
-  // The union of all volumes, for the rest: the hull as fracture() builds it.
-  std::map<std::string, int> count;
-  auto key = [](Vec3 a, Vec3 b, Vec3 c) {
-    std::array<Vec3, 3> v{a, b, c};
-    std::sort(v.begin(), v.end(), [](Vec3 p, Vec3 q) { return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z); });
-    std::string k(72, '\0');
-    std::memcpy(k.data(), v.data(), 72);
-    return k;
-  };
-  for (const auto& v : vols)
-    for (const auto& tr : v.mesh.tris) count[key(v.mesh.points[tr[0]], v.mesh.points[tr[1]], v.mesh.points[tr[2]])]++;
-  SplitVolume hull;
-  hull.keep_inside = false;
-  std::unordered_map<Vec3, uint32_t, PosHash> idx;
-  for (const auto& v : vols)
-    for (const auto& tr : v.mesh.tris) {
-      if (count[key(v.mesh.points[tr[0]], v.mesh.points[tr[1]], v.mesh.points[tr[2]])] != 1) continue;
-      std::array<uint32_t, 3> o{};
-      for (int k = 0; k < 3; ++k) {
-        auto [it, fresh] = idx.try_emplace(v.mesh.points[tr[k]], static_cast<uint32_t>(hull.mesh.points.size()));
-        if (fresh) hull.mesh.points.push_back(v.mesh.points[tr[k]]);
-        o[k] = it->second;
-      }
-      hull.mesh.tris.push_back(o);
-    }
-  vols.push_back(std::move(hull));
-  return naive_boolean_volumes(t, vols);
+  Bounds box;
+  return naive_boolean_volumes(weld(target), place_volumes(pattern, pl, box));
 }
 
 }  // namespace crackkit

@@ -20,6 +20,7 @@
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <algorithm>
 #include <chrono>
@@ -447,6 +448,12 @@ std::vector<SplitPart> split_by_volumes(const GeoMesh& target, bool target_close
     if (!part.mesh.tris.empty()) parts.push_back(std::move(part));
   }
   return parts;
+}
+
+bool self_intersects(const GeoMesh& target) {
+  SM m;
+  build_mesh(target, nullptr, false, m, "the target");
+  return PMP::does_self_intersect(m);
 }
 
 }  // namespace crackkit::fracture_detail

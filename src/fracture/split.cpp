@@ -1,0 +1,717 @@
+// The one-pass split of fracture (docs/fracture.md, "The split"): the target is
+// cut once against the pattern's walls, each shared wall taken once, and the
+// cells are read off the pattern instead of being found by point-in-volume
+// tests.
+//
+// Why it is exact and cheap. The walls tile the pattern's region: two walls
+// meet only along a shared wall edge or vertex. So inside one target triangle
+// t the cut segments t ∩ w meet only where a wall edge crosses t, and inside
+// one wall triangle w they meet only where a target edge crosses w: no two
+// segments cross anywhere else, and no segment-segment intersection is ever
+// computed. Every new vertex is one of two kinds,
+//   X = a target edge crossing a wall triangle,
+//   Y = a wall edge crossing a target triangle,
+// and whether it exists, and which of its segment's two ends it is, is decided
+// by orientation predicates on the input doubles only (CGAL's Epick
+// orientation: a floating-point filter, exact arithmetic only where the
+// filter cannot decide) — the indirect-predicate idea of Attene, "Indirect
+// Predicates for Geometric Constructions" (CAD 2020), in its simplest form:
+// the construction is never compared, only its defining input. Which cell lies
+// on which side of a segment follows from the segment's direction along
+// n_t × n_w (left of it, seen from t's outside, is the wall's back, its own
+// cell); which side of a segment on a wall is inside the target follows the
+// same way. Only the points are rounded to doubles, and each cut triangle is
+// re-triangulated by CGAL's constrained Delaunay triangulation of those
+// rounded points with the known segments as constraints.
+//
+// Special position (a predicate that is zero: a target vertex on a wall's
+// plane, an edge through a wall edge, coplanar faces) and the rare rounding
+// accident (two new points on one double, constraints that cross after
+// rounding) throw NotGeneralPosition; fracture() then moves the pattern by a
+// tiny amount and cuts again (simulation of simplicity done for real: the
+// crack's exact position is arbitrary anyway, and the moved input is cut
+// exactly).
+//
+// split_cgal.cpp's per-volume corefinement stays as the test oracle.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/box_intersection_d.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "crackkit/fracture_split.hpp"
+
+namespace crackkit::fracture_detail {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P3 = K::Point_3;
+using P2 = K::Point_2;
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<uint32_t, K>;
+using Fbi = CGAL::Triangulation_face_base_with_info_2<int, K>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbi>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_requiring_constructions_tag>;
+using Clock = std::chrono::steady_clock;
+
+constexpr uint32_t kNone = UINT32_MAX;
+
+double secs(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+
+[[noreturn]] void special(const char* what) { throw NotGeneralPosition{what}; }
+
+// Sign of ((b - a) x (c - a)) . (d - a), exactly.
+int orient(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return static_cast<int>(
+      CGAL::orientation(P3(a.x, a.y, a.z), P3(b.x, b.y, b.z), P3(c.x, c.y, c.z), P3(d.x, d.y, d.z)));
+}
+
+// Whether the line through a, b meets the triangle q inside (+1), outside (0),
+// or on its border (special position), from the three edge orientations.
+int line_through_triangle(const Vec3& a, const Vec3& b, const Vec3* q) {
+  int s0 = orient(a, b, q[0], q[1]), s1 = orient(a, b, q[1], q[2]), s2 = orient(a, b, q[2], q[0]);
+  if (s0 != 0 && s0 == s1 && s1 == s2) return 1;
+  bool pos = s0 > 0 || s1 > 0 || s2 > 0, neg = s0 < 0 || s1 < 0 || s2 < 0;
+  if (pos && neg) return 0;
+  special("an edge of the target passes through an edge of a crack wall (or the reverse)");
+}
+
+struct EdgeKey {
+  uint64_t edge;  // lo << 32 | hi
+  uint32_t tri;
+  bool operator==(const EdgeKey& o) const { return edge == o.edge && tri == o.tri; }
+};
+struct EdgeKeyHash {
+  size_t operator()(const EdgeKey& k) const {
+    uint64_t h = k.edge * 0x9E3779B97F4A7C15ULL ^ (static_cast<uint64_t>(k.tri) * 0xC2B2AE3D27D4EB4FULL);
+    return static_cast<size_t>(h ^ (h >> 29));
+  }
+};
+struct PosHash {
+  size_t operator()(const Vec3& p) const {
+    auto bits = [](double d) {
+      d = d == 0 ? 0.0 : d;
+      uint64_t u;
+      std::memcpy(&u, &d, 8);
+      return u;
+    };
+    uint64_t x = bits(p.x) * 0x9E3779B97F4A7C15ULL;
+    x ^= bits(p.y) + 0x7F4A7C159E3779B9ULL + (x << 6) + (x >> 2);
+    x ^= bits(p.z) * 0xC2B2AE3D27D4EB4FULL + (x << 6) + (x >> 2);
+    return static_cast<size_t>(x ^ (x >> 31));
+  }
+};
+
+// One end of a segment t ∩ w.
+struct End {
+  uint32_t pid = kNone;
+  int8_t tedge = -1;  // on edge k (corner k -> k+1) of the target triangle, or -1 (a Y point)
+  int8_t wedge = -1;  // on edge k of the wall triangle, or -1 (an X point)
+};
+struct Segment {
+  uint32_t t, w;
+  End start, end;  // along n_t x n_w
+};
+
+// Points: target vertices, then wall vertices, then the new crossing points.
+struct Points {
+  const GeoMesh* target;
+  const GeoMesh* walls;
+  std::vector<Vec3> fresh;
+  std::vector<double> param;  // of a fresh point along its edge (lo -> hi)
+  uint32_t nt, nw;
+  const Vec3& operator[](uint32_t pid) const {
+    if (pid < nt) return target->points[pid];
+    if (pid < nt + nw) return walls->points[pid - nt];
+    return fresh[pid - nt - nw];
+  }
+  uint32_t size() const { return nt + nw + static_cast<uint32_t>(fresh.size()); }
+};
+
+// A point on the segment a -> b where the plane (o, n) crosses it.
+Vec3 crossing(const Vec3& a, const Vec3& b, const Vec3& o, const Vec3& n, double& lambda) {
+  double da = dot(n, a - o), db = dot(n, b - o);
+  lambda = da / (da - db);
+  lambda = std::min(1.0, std::max(0.0, lambda));
+  return a + (b - a) * lambda;
+}
+
+// Re-triangulates one cut triangle (target or wall) with CGAL's constrained
+// Delaunay triangulation and labels its faces by the segments' sides.
+class Retriangulator {
+ public:
+  explicit Retriangulator(const Points& pts) : pts_(pts), vh_(pts.size(), CDT::Vertex_handle()) {}
+
+  struct Face {
+    std::array<uint32_t, 3> pid;  // oriented with the triangle's own normal
+    int label;
+  };
+  // corners: the triangle's three pids; on_edge[k]: pids on edge k (corner k
+  // -> k+1) in order from corner k; inner: pids inside; segs: (start, end,
+  // left label, right label) as seen from the triangle's outside (its normal).
+  // Fills faces and the label of the region at each corner.
+  void run(const std::array<uint32_t, 3>& corners, const std::array<std::vector<uint32_t>, 3>& on_edge,
+           const std::vector<uint32_t>& inner, const std::vector<std::array<int, 4>>& segs, std::vector<Face>& faces,
+           std::array<int, 3>& corner_label) {
+    const Vec3 a = pts_[corners[0]], b = pts_[corners[1]], c = pts_[corners[2]];
+    Vec3 n = cross(b - a, c - a);
+    int k = 0;
+    for (int i = 1; i < 3; ++i)
+      if (std::abs(n[i]) > std::abs(n[k])) k = i;
+    const bool flip = n[k] < 0;  // the projection on (k+1, k+2) mirrors the triangle
+    const int u = (k + 1) % 3, v = (k + 2) % 3;
+    cdt_.clear();
+    used_.clear();
+    auto add = [&](uint32_t pid) {
+      const Vec3& p = pts_[pid];
+      CDT::Vertex_handle h = cdt_.insert(P2(p[u], p[v]));
+      h->info() = pid;
+      vh_[pid] = h;
+      used_.push_back(pid);
+    };
+    for (uint32_t p : corners) add(p);
+    for (const auto& e : on_edge)
+      for (uint32_t p : e) add(p);
+    for (uint32_t p : inner) add(p);
+    if (cdt_.number_of_vertices() != used_.size()) special("two points of one cut face project onto one point");
+    try {
+      for (int e = 0; e < 3; ++e) {
+        uint32_t prev = corners[e];
+        for (uint32_t p : on_edge[e]) {
+          cdt_.insert_constraint(vh_[prev], vh_[p]);
+          prev = p;
+        }
+        cdt_.insert_constraint(vh_[prev], vh_[corners[(e + 1) % 3]]);
+      }
+      for (const auto& s : segs) cdt_.insert_constraint(vh_[s[0]], vh_[s[1]]);
+    } catch (const CDT::Intersection_of_constraints_exception&) {
+      special("cut segments cross after rounding");
+    }
+    // Segment lookup by its end points.
+    keys_.clear();
+    for (size_t i = 0; i < segs.size(); ++i) {
+      uint32_t p = static_cast<uint32_t>(segs[i][0]), q = static_cast<uint32_t>(segs[i][1]);
+      keys_.push_back({(static_cast<uint64_t>(std::min(p, q)) << 32) | std::max(p, q), i});
+    }
+    std::sort(keys_.begin(), keys_.end());
+
+    // Outside the triangle: reached from the infinite face without crossing a constraint.
+    for (auto f = cdt_.all_faces_begin(); f != cdt_.all_faces_end(); ++f) f->info() = -3;
+    stack_.clear();
+    CDT::Face_circulator fc = cdt_.incident_faces(cdt_.infinite_vertex()), done = fc;
+    do {
+      fc->info() = -2;
+      stack_.push_back(fc);
+    } while (++fc != done);
+    flood(-2);
+    int regions = 0;
+    region_label_.clear();
+    for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
+      if (f->info() != -3) continue;
+      f->info() = regions;
+      stack_.push_back(f);
+      flood(regions);
+      region_label_.push_back(INT32_MIN);
+      ++regions;
+    }
+    // Each region's label from the segments on its border.
+    for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
+      if (f->info() < 0) continue;
+      for (int i = 0; i < 3; ++i) {
+        if (!f->is_constrained(i)) continue;
+        uint32_t p = f->vertex(CDT::ccw(i))->info(), q = f->vertex(CDT::cw(i))->info();  // f is left of p -> q
+        uint64_t key = (static_cast<uint64_t>(std::min(p, q)) << 32) | std::max(p, q);
+        auto it = std::lower_bound(keys_.begin(), keys_.end(), std::make_pair(key, size_t{0}));
+        if (it == keys_.end() || it->first != key) continue;  // a border piece
+        const auto& s = segs[it->second];
+        bool left = (static_cast<uint32_t>(s[0]) == p) != flip;
+        int l = left ? s[2] : s[3];
+        int& r = region_label_[f->info()];
+        if (r == INT32_MIN) r = l;
+        else if (r != l) special("a cut face's sides disagree (rounding)");
+      }
+    }
+    for (int r : region_label_)
+      if (r == INT32_MIN) special("a cut face region has no segment on its border");
+    for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
+      if (f->info() < 0) continue;
+      Face o;
+      o.pid = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+      if (flip) std::swap(o.pid[1], o.pid[2]);
+      o.label = region_label_[f->info()];
+      faces.push_back(o);
+    }
+    for (int i = 0; i < 3; ++i) {
+      corner_label[i] = INT32_MIN;
+      CDT::Face_circulator g = cdt_.incident_faces(vh_[corners[i]]), end = g;
+      do {
+        if (!cdt_.is_infinite(g) && g->info() >= 0) {
+          corner_label[i] = region_label_[g->info()];
+          break;
+        }
+      } while (++g != end);
+    }
+    for (uint32_t p : used_) vh_[p] = CDT::Vertex_handle();
+  }
+
+ private:
+  void flood(int mark) {
+    while (!stack_.empty()) {
+      CDT::Face_handle f = stack_.back();
+      stack_.pop_back();
+      for (int i = 0; i < 3; ++i) {
+        if (f->is_constrained(i)) continue;
+        CDT::Face_handle g = f->neighbor(i);
+        if (g->info() != -3) continue;
+        g->info() = mark;
+        stack_.push_back(g);
+      }
+    }
+  }
+  const Points& pts_;
+  std::vector<CDT::Vertex_handle> vh_;
+  std::vector<uint32_t> used_;
+  std::vector<std::pair<uint64_t, size_t>> keys_;
+  std::vector<CDT::Face_handle> stack_;
+  std::vector<int> region_label_;
+  CDT cdt_;
+};
+
+// Vertex-connected components of the triangles not in `skip`.
+struct Components {
+  std::vector<uint32_t> parent;
+  uint32_t find(uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  Components(const GeoMesh& g, const std::vector<char>& skip) : parent(g.tris.size()) {
+    std::iota(parent.begin(), parent.end(), 0);
+    std::vector<uint32_t> at(g.points.size(), kNone);
+    for (uint32_t t = 0; t < g.tris.size(); ++t) {
+      if (skip[t]) continue;
+      for (uint32_t v : g.tris[t]) {
+        if (at[v] == kNone) {
+          at[v] = t;
+        } else {
+          uint32_t x = find(at[v]), y = find(t);
+          if (x != y) parent[std::max(x, y)] = std::min(x, y);
+        }
+      }
+    }
+  }
+};
+
+// A fixed set of directions no mesh is likely to align with.
+const Vec3 kRayDirs[4] = {{0.5773502691896258, 0.5773719, 0.5772986},
+                          {-0.2672612419124244, 0.8017837257372732, 0.5345224838248488},
+                          {0.7071067811865476, -0.0001234, -0.7071067811865475},
+                          {-0.4082482904638631, -0.4082482904638630, 0.8164965809277260}};
+
+// Moeller-Trumbore with the barycentrics, for the rare untouched components.
+bool ray_tri(Vec3 o, Vec3 d, Vec3 a, Vec3 b, Vec3 c, double& t, double& u, double& v) {
+  Vec3 e1 = b - a, e2 = c - a, pv = cross(d, e2);
+  double det = dot(e1, pv);
+  if (std::abs(det) < 1e-300) return false;
+  double inv = 1 / det;
+  Vec3 tv = o - a;
+  u = dot(tv, pv) * inv;
+  if (u < 0 || u > 1) return false;
+  Vec3 qv = cross(tv, e1);
+  v = dot(d, qv) * inv;
+  if (v < 0 || u + v > 1) return false;
+  t = dot(e2, qv) * inv;
+  return t > 0;
+}
+bool near_border(double u, double v) { return u < 1e-9 || v < 1e-9 || u + v > 1 - 1e-9; }
+
+// The cell containing p (cell_count: none), by the nearest wall a ray meets.
+int cell_at(const Walls& walls, Vec3 p) {
+  const GeoMesh& g = walls.mesh;
+  for (const Vec3& d : kRayDirs) {
+    double best = 1e300;
+    int bw = -1;
+    bool clear = true;
+    for (uint32_t w = 0; w < g.tris.size() && clear; ++w) {
+      double t, u, v;
+      const auto& tr = g.tris[w];
+      if (!ray_tri(p, d, g.points[tr[0]], g.points[tr[1]], g.points[tr[2]], t, u, v)) continue;
+      if (near_border(u, v) || std::abs(t - best) <= 1e-9 * std::max(t, best)) clear = false;
+      if (t < best) best = t, bw = static_cast<int>(w);
+    }
+    if (!clear) continue;
+    if (bw < 0) return walls.cell_count;
+    const auto& tr = g.tris[bw];
+    int s = orient(g.points[tr[0]], g.points[tr[1]], g.points[tr[2]], p);
+    if (s == 0) special("a target point lies on a crack wall");
+    int c = walls.cells[bw][s > 0 ? 1 : 0];
+    return c < 0 ? walls.cell_count : c;
+  }
+  special("no clear ray from an uncut target part to the crack walls");
+}
+
+// Whether p is inside the closed target, by ray parity.
+bool inside_target(const GeoMesh& g, Vec3 p) {
+  for (const Vec3& d : kRayDirs) {
+    int hits = 0;
+    bool clear = true;
+    for (const auto& tr : g.tris) {
+      double t, u, v;
+      if (!ray_tri(p, d, g.points[tr[0]], g.points[tr[1]], g.points[tr[2]], t, u, v)) continue;
+      if (near_border(u, v)) {
+        clear = false;
+        break;
+      }
+      ++hits;
+    }
+    if (clear) return hits % 2 == 1;
+  }
+  special("no clear ray from an uncut crack wall to the target");
+}
+
+}  // namespace
+
+std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed, bool caps, const Walls& walls,
+                                      OnePassTimings* timings, SplitCounts* counts) {
+  OnePassTimings tm_local;
+  SplitCounts ct_local;
+  OnePassTimings& T = timings ? *timings : tm_local;
+  SplitCounts& C = counts ? *counts : ct_local;
+  caps = caps && target_closed;
+  const GeoMesh& W = walls.mesh;
+  const int rest = walls.cell_count;
+  auto cell_label = [&](int c) { return c < 0 ? rest : c; };
+
+  // 1. Pairs of target and wall triangles whose (closed, exact) boxes meet.
+  auto t0 = Clock::now();
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, uint32_t>;
+  auto tri_box = [](const GeoMesh& g, uint32_t t) {
+    double lo[3], hi[3];
+    const auto& tr = g.tris[t];
+    for (int k = 0; k < 3; ++k) {
+      double x = g.points[tr[0]][k], y = g.points[tr[1]][k], z = g.points[tr[2]][k];
+      lo[k] = std::min({x, y, z});
+      hi[k] = std::max({x, y, z});
+    }
+    return Box(lo, hi, t);
+  };
+  std::vector<Box> wboxes, tboxes;
+  wboxes.reserve(W.tris.size());
+  double wlo[3] = {1e300, 1e300, 1e300}, whi[3] = {-1e300, -1e300, -1e300};
+  for (uint32_t w = 0; w < W.tris.size(); ++w) {
+    wboxes.push_back(tri_box(W, w));
+    for (int k = 0; k < 3; ++k) wlo[k] = std::min(wlo[k], wboxes.back().min_coord(k)), whi[k] = std::max(whi[k], wboxes.back().max_coord(k));
+  }
+  for (uint32_t t = 0; t < target.tris.size(); ++t) {
+    Box b = tri_box(target, t);
+    bool meets = true;
+    for (int k = 0; k < 3; ++k) meets = meets && b.max_coord(k) >= wlo[k] && b.min_coord(k) <= whi[k];
+    if (meets) tboxes.push_back(b);
+  }
+  std::vector<std::pair<uint32_t, uint32_t>> pairs;
+  CGAL::box_intersection_d(tboxes.begin(), tboxes.end(), wboxes.begin(), wboxes.end(),
+                           [&](const Box& tb, const Box& wb) { pairs.emplace_back(tb.info(), wb.info()); });
+  std::sort(pairs.begin(), pairs.end());  // deterministic, whatever the box algorithm's order
+  C.pairs = pairs.size();
+  T.select += secs(t0);
+
+  // 2. Segments t ∩ w and their end points, by exact predicates.
+  auto t1 = Clock::now();
+  Points pts{&target, &W, {}, {}, static_cast<uint32_t>(target.points.size()), static_cast<uint32_t>(W.points.size())};
+  std::unordered_map<EdgeKey, uint32_t, EdgeKeyHash> xcache, ycache;  // (target edge, wall) / (wall edge, target)
+  xcache.reserve(pairs.size());
+  ycache.reserve(pairs.size());
+  std::unordered_set<Vec3, PosHash> fresh_at;
+  std::vector<Segment> segs;
+  auto fresh_point = [&](Vec3 p, double lambda, const Vec3* corners_a, const Vec3* corners_b) {
+    for (int k = 0; k < 3; ++k)
+      if (p == corners_a[k] || p == corners_b[k]) special("a crossing point rounds onto a vertex");
+    if (!fresh_at.insert(p).second) special("two crossing points round to one position");
+    pts.fresh.push_back(p);
+    pts.param.push_back(lambda);
+    return pts.nt + pts.nw + static_cast<uint32_t>(pts.fresh.size() - 1);
+  };
+  for (auto [t, w] : pairs) {
+    const auto& tt = target.tris[t];
+    const auto& wt = W.tris[w];
+    const Vec3 P[3] = {target.points[tt[0]], target.points[tt[1]], target.points[tt[2]]};
+    const Vec3 Q[3] = {W.points[wt[0]], W.points[wt[1]], W.points[wt[2]]};
+    int sT[3], sW[3];
+    for (int i = 0; i < 3; ++i) {
+      sT[i] = orient(Q[0], Q[1], Q[2], P[i]);
+      if (sT[i] == 0) special("a target vertex lies on a crack wall's plane");
+    }
+    if (sT[0] == sT[1] && sT[1] == sT[2]) continue;
+    for (int j = 0; j < 3; ++j) {
+      sW[j] = orient(P[0], P[1], P[2], Q[j]);
+      if (sW[j] == 0) special("a crack wall's vertex lies on a target triangle's plane");
+    }
+    if (sW[0] == sW[1] && sW[1] == sW[2]) continue;
+    End ends[6];
+    bool starts[6];
+    int n = 0;
+    for (int i = 0; i < 3; ++i) {
+      int k = (i + 1) % 3;
+      if (sT[i] == sT[k]) continue;
+      uint32_t lo = std::min(tt[i], tt[k]), hi = std::max(tt[i], tt[k]);
+      EdgeKey key{(static_cast<uint64_t>(lo) << 32) | hi, w};
+      auto [it, fresh] = xcache.try_emplace(key, kNone);
+      if (fresh) {
+        const Vec3 &A = target.points[lo], &B = target.points[hi];
+        if (line_through_triangle(A, B, Q)) {
+          double lambda;
+          Vec3 X = crossing(A, B, Q[0], cross(Q[1] - Q[0], Q[2] - Q[0]), lambda);
+          it->second = fresh_point(X, lambda, P, Q);
+        }
+      }
+      if (it->second == kNone) continue;
+      if (n == 6) special("too many crossings");
+      ends[n].pid = it->second;
+      ends[n].tedge = static_cast<int8_t>(i);
+      starts[n++] = sT[i] < 0 && sT[k] > 0;  // t's entry edge along n_t x n_w
+    }
+    for (int j = 0; j < 3; ++j) {
+      int l = (j + 1) % 3;
+      if (sW[j] == sW[l]) continue;
+      uint32_t lo = std::min(wt[j], wt[l]), hi = std::max(wt[j], wt[l]);
+      EdgeKey key{(static_cast<uint64_t>(lo) << 32) | hi, t};
+      auto [it, fresh] = ycache.try_emplace(key, kNone);
+      if (fresh) {
+        const Vec3 &A = W.points[lo], &B = W.points[hi];
+        if (line_through_triangle(A, B, P)) {
+          double mu;
+          Vec3 Y = crossing(A, B, P[0], cross(P[1] - P[0], P[2] - P[0]), mu);
+          it->second = fresh_point(Y, mu, P, Q);
+        }
+      }
+      if (it->second == kNone) continue;
+      if (n == 6) special("too many crossings");
+      ends[n].pid = it->second;
+      ends[n].wedge = static_cast<int8_t>(j);
+      starts[n++] = sW[j] > 0 && sW[l] < 0;  // w's entry edge along n_t x n_w
+    }
+    if (n == 0) continue;
+    if (n != 2 || starts[0] == starts[1]) special("a target triangle and a crack wall meet in more than a segment");
+    Segment s{t, w, starts[0] ? ends[0] : ends[1], starts[0] ? ends[1] : ends[0]};
+    segs.push_back(s);
+  }
+  C.segments = segs.size();
+  C.new_points = pts.fresh.size();
+  T.intersect += secs(t1);
+
+  // 3. Every cut triangle re-triangulated, its faces labelled.
+  auto t2 = Clock::now();
+  Retriangulator retri(pts);
+  std::vector<Retriangulator::Face> faces;
+  std::vector<uint32_t> face_begin;  // per cut target triangle, into faces (by order of `cut`)
+  std::vector<uint32_t> cut;         // cut target triangles, ascending
+  std::vector<char> touched(target.tris.size(), 0);
+  std::vector<int> vlabel(target.points.size(), INT32_MIN);
+  std::array<std::vector<uint32_t>, 3> on_edge;
+  std::vector<uint32_t> inner;
+  std::vector<std::array<int, 4>> sides;
+  std::array<int, 3> corner_label;
+  auto sort_edge = [&](std::vector<uint32_t>& e, bool reversed) {
+    std::sort(e.begin(), e.end(), [&](uint32_t a, uint32_t b) {
+      double pa = pts.param[a - pts.nt - pts.nw], pb = pts.param[b - pts.nt - pts.nw];
+      return reversed ? pa > pb : pa < pb;
+    });
+    for (size_t i = 1; i < e.size(); ++i)
+      if (pts.param[e[i] - pts.nt - pts.nw] == pts.param[e[i - 1] - pts.nt - pts.nw])
+        special("two crossings on one edge at one parameter");
+  };
+  auto set_corner = [](std::vector<int>& lab, uint32_t v, int l) {
+    if (lab[v] == INT32_MIN) lab[v] = l;
+    else if (lab[v] != l) special("a vertex gets two cells (rounding)");
+  };
+  // Segments are sorted by target triangle already (pairs were).
+  for (size_t i = 0; i < segs.size();) {
+    size_t j = i;
+    while (j < segs.size() && segs[j].t == segs[i].t) ++j;
+    uint32_t t = segs[i].t;
+    const auto& tt = target.tris[t];
+    for (auto& e : on_edge) e.clear();
+    inner.clear();
+    sides.clear();
+    for (size_t s = i; s < j; ++s) {
+      for (const End* e : {&segs[s].start, &segs[s].end}) {
+        if (e->tedge >= 0) on_edge[e->tedge].push_back(e->pid);
+        else inner.push_back(e->pid);
+      }
+      // Left of start -> end, seen from t's outside: the wall's back (its own cell).
+      const auto& c = walls.cells[segs[s].w];
+      sides.push_back({static_cast<int>(segs[s].start.pid), static_cast<int>(segs[s].end.pid), cell_label(c[0]),
+                       cell_label(c[1])});
+    }
+    std::sort(inner.begin(), inner.end());
+    inner.erase(std::unique(inner.begin(), inner.end()), inner.end());
+    for (int e = 0; e < 3; ++e) sort_edge(on_edge[e], tt[e] > tt[(e + 1) % 3]);
+    cut.push_back(t);
+    face_begin.push_back(static_cast<uint32_t>(faces.size()));
+    retri.run(tt, on_edge, inner, sides, faces, corner_label);
+    for (int k = 0; k < 3; ++k) set_corner(vlabel, tt[k], corner_label[k]);
+    touched[t] = 1;
+    i = j;
+  }
+  face_begin.push_back(static_cast<uint32_t>(faces.size()));
+  C.cut_target = cut.size();
+
+  // Caps: every cut wall re-triangulated, its faces inside the target kept.
+  std::vector<Retriangulator::Face> cap_faces;
+  std::vector<uint32_t> cap_wall;  // per cap face: the wall triangle
+  std::vector<char> wall_touched(W.tris.size(), 0);
+  std::vector<int> wlabel(W.points.size(), INT32_MIN);  // 1 inside the target, 0 outside
+  if (caps) {
+    std::vector<uint32_t> order(segs.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return segs[a].w < segs[b].w; });
+    for (size_t i = 0; i < order.size();) {
+      size_t j = i;
+      uint32_t w = segs[order[i]].w;
+      while (j < order.size() && segs[order[j]].w == w) ++j;
+      const auto& wt = W.tris[w];
+      for (auto& e : on_edge) e.clear();
+      inner.clear();
+      sides.clear();
+      for (size_t s = i; s < j; ++s) {
+        const Segment& sg = segs[order[s]];
+        for (const End* e : {&sg.start, &sg.end}) {
+          if (e->wedge >= 0) on_edge[e->wedge].push_back(e->pid);
+          else inner.push_back(e->pid);
+        }
+        // Left of start -> end, seen from w's front: outside the target.
+        sides.push_back({static_cast<int>(sg.start.pid), static_cast<int>(sg.end.pid), 0, 1});
+      }
+      for (auto& e : on_edge) {
+        std::sort(e.begin(), e.end());
+        e.erase(std::unique(e.begin(), e.end()), e.end());
+      }
+      std::sort(inner.begin(), inner.end());
+      inner.erase(std::unique(inner.begin(), inner.end()), inner.end());
+      for (int e = 0; e < 3; ++e) sort_edge(on_edge[e], wt[e] > wt[(e + 1) % 3]);
+      std::array<uint32_t, 3> corners{wt[0] + pts.nt, wt[1] + pts.nt, wt[2] + pts.nt};
+      size_t before = cap_faces.size();
+      retri.run(corners, on_edge, inner, sides, cap_faces, corner_label);
+      // Keep the inside faces only.
+      size_t kept = before;
+      for (size_t f = before; f < cap_faces.size(); ++f)
+        if (cap_faces[f].label == 1) cap_faces[kept++] = cap_faces[f];
+      cap_faces.resize(kept);
+      cap_wall.resize(kept, w);
+      for (int k = 0; k < 3; ++k) set_corner(wlabel, wt[k], corner_label[k]);
+      wall_touched[w] = 1;
+      i = j;
+    }
+  }
+  C.cut_walls = std::count(wall_touched.begin(), wall_touched.end(), 1);
+  T.triangulate += secs(t2);
+
+  // 4. Untouched target triangles and walls: the cell (inside/outside) of a
+  // labelled vertex of their component, else one ray per component.
+  auto t3 = Clock::now();
+  std::vector<int> tlabel(target.tris.size(), INT32_MIN);
+  {
+    Components comp(target, touched);
+    std::vector<int> root_label(target.tris.size(), INT32_MIN);
+    for (uint32_t t = 0; t < target.tris.size(); ++t) {
+      if (touched[t]) continue;
+      uint32_t r = comp.find(t);
+      if (root_label[r] != INT32_MIN) continue;
+      for (uint32_t v : target.tris[t])
+        if (vlabel[v] != INT32_MIN) root_label[r] = vlabel[v];
+    }
+    for (uint32_t t = 0; t < target.tris.size(); ++t) {
+      if (touched[t]) continue;
+      uint32_t r = comp.find(t);
+      if (root_label[r] == INT32_MIN) {
+        const auto& tr = target.tris[t];
+        Vec3 c = (target.points[tr[0]] + target.points[tr[1]] + target.points[tr[2]]) / 3;
+        bool in_box = true;
+        for (int k = 0; k < 3; ++k) in_box = in_box && c[k] >= wlo[k] && c[k] <= whi[k];
+        root_label[r] = in_box ? cell_at(walls, c) : rest;
+      }
+      tlabel[t] = root_label[r];
+    }
+  }
+  std::vector<char> wall_inside(W.tris.size(), 0);
+  if (caps) {
+    Components comp(W, wall_touched);
+    std::vector<int> root_label(W.tris.size(), INT32_MIN);
+    for (uint32_t w = 0; w < W.tris.size(); ++w) {
+      if (wall_touched[w]) continue;
+      uint32_t r = comp.find(w);
+      if (root_label[r] != INT32_MIN) continue;
+      for (uint32_t v : W.tris[w])
+        if (wlabel[v] != INT32_MIN) root_label[r] = wlabel[v];
+    }
+    for (uint32_t w = 0; w < W.tris.size(); ++w) {
+      if (wall_touched[w]) continue;
+      uint32_t r = comp.find(w);
+      if (root_label[r] == INT32_MIN) root_label[r] = inside_target(target, W.points[W.tris[w][0]]) ? 1 : 0;
+      wall_inside[w] = root_label[r] == 1;
+    }
+  }
+  T.label += secs(t3);
+
+  // 5. Parts, one per cell (and the rest), welded by point id = by position.
+  auto t4 = Clock::now();
+  std::vector<SplitPart> parts(rest + 1);
+  for (int c = 0; c <= rest; ++c) parts[c].volume = c;
+  std::vector<uint32_t> local(pts.size(), kNone);
+  auto emit = [&](int label, std::array<uint32_t, 3> pid, int src) {
+    SplitPart& p = parts[label];
+    p.mesh.tris.push_back(pid);  // point ids for now; made local below
+    p.src.push_back(src);
+  };
+  size_t ci = 0;
+  for (uint32_t t = 0; t < target.tris.size(); ++t) {
+    if (!touched[t]) {
+      emit(tlabel[t], target.tris[t], static_cast<int>(t));
+      continue;
+    }
+    for (uint32_t f = face_begin[ci]; f < face_begin[ci + 1]; ++f) emit(faces[f].label, faces[f].pid, static_cast<int>(t));
+    ++ci;
+  }
+  if (caps) {
+    auto cap = [&](uint32_t w, std::array<uint32_t, 3> pid) {
+      const auto& c = walls.cells[w];
+      int src = -(1 + static_cast<int>(w));
+      emit(cell_label(c[0]), pid, src);
+      emit(cell_label(c[1]), {pid[0], pid[2], pid[1]}, src);
+    };
+    for (int c = 0; c <= rest; ++c) parts[c].cap_triangles = parts[c].mesh.tris.size();
+    size_t f = 0;
+    for (uint32_t w = 0; w < W.tris.size(); ++w) {
+      if (wall_inside[w]) cap(w, {W.tris[w][0] + pts.nt, W.tris[w][1] + pts.nt, W.tris[w][2] + pts.nt});
+      for (; f < cap_faces.size() && cap_wall[f] == w; ++f) cap(w, cap_faces[f].pid);
+    }
+    for (int c = 0; c <= rest; ++c) parts[c].cap_triangles = parts[c].mesh.tris.size() - parts[c].cap_triangles;
+  }
+  std::vector<SplitPart> out;
+  for (SplitPart& p : parts) {
+    if (p.mesh.tris.empty()) continue;
+    std::vector<uint32_t> seen;
+    for (auto& tr : p.mesh.tris)
+      for (uint32_t& id : tr) {
+        if (local[id] == kNone) {
+          local[id] = static_cast<uint32_t>(p.mesh.points.size());
+          p.mesh.points.push_back(pts[id]);
+          seen.push_back(id);
+        }
+        id = local[id];
+      }
+    for (uint32_t id : seen) local[id] = kNone;
+    out.push_back(std::move(p));
+  }
+  T.assemble += secs(t4);
+  return out;
+}
+
+}  // namespace crackkit::fracture_detail
