@@ -22,6 +22,7 @@
 #include "crackkit/files.hpp"
 #include "crackkit/image.hpp"
 #include "crackkit/pattern.hpp"
+#include "crackkit/simplify.hpp"
 
 namespace fs = std::filesystem;
 
@@ -42,15 +43,6 @@ std::vector<double> arc_params(const std::vector<Vec2>& pts) {
   for (double& x : t) x /= total;
   t.back() = 1.0;
   return t;
-}
-
-// The polyline at parameter u (its own vertices exactly where they are).
-Vec2 at_param(const std::vector<Vec2>& pts, const std::vector<double>& t, double u) {
-  size_t i = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), u) - t.begin());
-  if (i == 0) return pts.front();
-  if (i >= t.size()) return pts.back();
-  const double f = (u - t[i - 1]) / (t[i] - t[i - 1]);
-  return pts[i - 1] + (pts[i] - pts[i - 1]) * f;
 }
 
 }  // namespace
@@ -77,7 +69,10 @@ LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straig
   if (nv < 2) fail_input(file, "the slab has no thickness (depth 0)");
   for (const Level& l : levels) out.level_z.push_back(l.z);
 
-  // Samples of every chain at every level: parameters merged over the layers.
+  // Vertices of every chain at every level: the level's layer's own points,
+  // nothing resampled (a point added at another layer's parameter would be
+  // one more vertex on each cap and two more wall triangles per level pair).
+  // Chain ends are shared by every chain meeting there.
   const size_t nc = d.chains.size();
   std::vector<std::vector<std::vector<uint32_t>>> sample_id(nc, std::vector<std::vector<uint32_t>>(nv));
   std::map<std::tuple<size_t, double, double>, uint32_t> node_vertex;  // (level, grid x, y) -> vertex
@@ -86,39 +81,15 @@ LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straig
     out.vertices.push_back({q.x, q.y, z});
     return static_cast<uint32_t>(out.vertices.size() - 1);
   };
-  std::vector<std::vector<double>> reps(nc);
+  std::vector<std::vector<std::vector<double>>> params(nc, std::vector<std::vector<double>>(nl));
   for (size_t c = 0; c < nc; ++c) {
-    std::vector<std::vector<double>> own(nl);
-    std::vector<double> all;
-    for (size_t k = 0; k < nl; ++k) {
-      own[k] = arc_params(d.layers[k].chain_points[c]);
-      all.insert(all.end(), own[k].begin(), own[k].end());
-    }
-    std::sort(all.begin(), all.end());
-    std::vector<double>& R = reps[c];
-    for (double u : all)
-      if (R.empty() || u - R.back() > 1e-12) R.push_back(u);
-    R.back() = 1.0;
-    // Per layer: the point for each representative parameter.
-    std::vector<std::vector<Vec2>> pts(nl, std::vector<Vec2>(R.size()));
-    for (size_t k = 0; k < nl; ++k) {
-      const auto& P = d.layers[k].chain_points[c];
-      std::vector<char> exact(R.size(), 0);
-      for (size_t i = 0; i < own[k].size(); ++i) {
-        size_t r = static_cast<size_t>(std::lower_bound(R.begin(), R.end(), own[k][i] - 1e-12) - R.begin());
-        if (r >= R.size()) r = R.size() - 1;
-        pts[k][r] = P[i];
-        exact[r] = 1;
-      }
-      for (size_t r = 0; r < R.size(); ++r)
-        if (!exact[r]) pts[k][r] = at_param(P, own[k], R[r]);
-    }
+    for (size_t k = 0; k < nl; ++k) params[c][k] = arc_params(d.layers[k].chain_points[c]);
     for (size_t l = 0; l < nv; ++l) {
-      const size_t k = levels[l].layer;
+      const auto& P = d.layers[levels[l].layer].chain_points[c];
       auto& ids = sample_id[c][l];
-      for (size_t r = 0; r < R.size(); ++r) {
-        const Vec2 g = pts[k][r];
-        if (r == 0 || r + 1 == R.size()) {
+      for (size_t r = 0; r < P.size(); ++r) {
+        const Vec2 g = P[r];
+        if (r == 0 || r + 1 == P.size()) {
           auto key = std::make_tuple(l, g.x, g.y);
           auto it = node_vertex.find(key);
           if (it == node_vertex.end()) it = node_vertex.emplace(key, add_vertex(g, levels[l].z)).first;
@@ -131,25 +102,58 @@ LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straig
   }
   // Walls, once per chain and level pair, oriented for the cell on the
   // chain's left in grid space (= its right in pattern space, y flipped).
+  // The strip between the two levels' polylines is stitched by normalised
+  // arc length: each triangle advances along the polyline whose next point
+  // comes first, so corresponding parts of the chain are joined and the
+  // strip has (m - 1) + (n - 1) triangles for m and n points; where both
+  // next points have the same parameter (always, when the two levels are the
+  // same layer) the quad is split along its shorter diagonal.
   std::vector<std::vector<std::array<uint32_t, 3>>> wall(nc);
+  std::vector<char> used(nc, 0);  // chains on some cell's ring (dangling ones have no wall)
   for (size_t c = 0; c < nc; ++c) {
     for (size_t l = 0; l + 1 < nv; ++l) {
       const auto& A = sample_id[c][l];
       const auto& B = sample_id[c][l + 1];
-      for (size_t i = 0; i + 1 < A.size(); ++i) {
-        const uint32_t a0 = A[i], a1 = A[i + 1], b0 = B[i], b1 = B[i + 1];
-        double d1 = length(out.vertices[a1] - out.vertices[b0]);
-        double d2 = length(out.vertices[a0] - out.vertices[b1]);
-        if (d1 < d2) {
-          wall[c].push_back({a0, a1, b0});
-          wall[c].push_back({a1, b1, b0});
+      const auto& tA = params[c][levels[l].layer];
+      const auto& tB = params[c][levels[l + 1].layer];
+      const size_t m = A.size() - 1, n = B.size() - 1;
+      size_t i = 0, j = 0;
+      while (i < m || j < n) {
+        bool along_a = j == n;
+        if (i < m && j < n) {
+          if (std::fabs(tA[i + 1] - tB[j + 1]) <= 1e-12) {
+            const uint32_t a0 = A[i], a1 = A[i + 1], b0 = B[j], b1 = B[j + 1];
+            double d1 = length(out.vertices[a1] - out.vertices[b0]);
+            double d2 = length(out.vertices[a0] - out.vertices[b1]);
+            if (d1 < d2) {
+              wall[c].push_back({a0, a1, b0});
+              wall[c].push_back({a1, b1, b0});
+            } else {
+              wall[c].push_back({a0, a1, b1});
+              wall[c].push_back({a0, b1, b0});
+            }
+            ++i, ++j;
+            continue;
+          }
+          along_a = tA[i + 1] < tB[j + 1];
+        }
+        if (along_a) {
+          wall[c].push_back({A[i], A[i + 1], B[j]});
+          ++i;
         } else {
-          wall[c].push_back({a0, a1, b1});
-          wall[c].push_back({a0, b1, b0});
+          wall[c].push_back({A[i], B[j + 1], B[j]});
+          ++j;
         }
       }
     }
   }
+  for (const Cell& cell : d.cells) {
+    for (const ChainSide& s : cell.outer.sides) used[s.chain] = 1;
+    for (const CellRing& h : cell.holes)
+      for (const ChainSide& s : h.sides) used[s.chain] = 1;
+  }
+  for (size_t c = 0; c < nc; ++c)
+    if (used[c]) out.unique_wall_triangles += wall[c].size();
   // Volumes.
   for (const Cell& cell : d.cells) {
     LoftedPattern::Volume v;
@@ -382,52 +386,89 @@ void run_crackmesh(const MeshOptions& o) {
   Json j = parse_json(bytes, file);
   check_header(j, "crackkit.cells", 1, file);
   CellsDoc d = cells_from_json(j, file);
+  if (!(o.simplify >= 0) || !std::isfinite(o.simplify))
+    fail_usage("--simplify: the tolerance must be a finite number >= 0 (grid units)");
   if (o.walls != "auto" && o.walls != "loft" && o.walls != "straight")
     fail_usage("--walls: \"" + o.walls + "\" is not auto, loft or straight");
-  LoftedPattern lp = loft_cells(d, file, o.walls == "straight");
-  std::string walls = o.walls == "straight" ? "straight" : "loft";
-  size_t lofted_layers = o.walls == "straight" ? 1 : d.layers.size();
-  std::string reason;
-  if (o.walls == "auto" && lp.level_z.size() > 2) {
-    auto first_crossing = [](const LoftedPattern& p) {
-      for (const auto& v : p.volumes)
-        if (cells::volume_self_intersects(p.vertices, p.triangles, v.first, v.count)) return v.id;
-      return -1;
-    };
-    int crossed = first_crossing(lp);
-    if (crossed >= 0) {
-      // Keep as much of the 3D pattern as stays valid: loft through the
-      // first k layers only (the k-th extended straight to the slab's
-      // bottom), for the largest k whose volumes do not cross themselves.
-      reason = "lofted volume " + std::to_string(crossed) + " intersected itself with all " +
-               std::to_string(d.layers.size()) + " layers";
-      lofted_layers = 1;
-      for (size_t k = d.layers.size() - 1; k >= 2; --k) {
-        CellsDoc part = d;
-        part.layers.resize(k);
-        LoftedPattern q = loft_cells(part, file);
-        if (first_crossing(q) < 0) {
-          lp = std::move(q);
-          lofted_layers = k;
-          break;
+
+  // One pattern from the chains simplified with tolerance tol: the chains
+  // are simplified before any loft, so every variant (full, partial,
+  // straight) lofts the same simplified chains.
+  struct Built {
+    LoftedPattern lp;
+    std::string walls, reason, warning;
+    size_t lofted_layers = 1;
+    SimplifyStats simp;
+  };
+  auto build = [&](double tol) {
+    Built b;
+    CellsDoc s = d;
+    b.simp = simplify_chains(s, tol);
+    b.lp = loft_cells(s, file, o.walls == "straight");
+    b.walls = o.walls == "straight" ? "straight" : "loft";
+    b.lofted_layers = o.walls == "straight" ? 1 : s.layers.size();
+    if (o.walls == "auto" && b.lp.level_z.size() > 2) {
+      auto first_crossing = [](const LoftedPattern& p) {
+        for (const auto& v : p.volumes)
+          if (cells::volume_self_intersects(p.vertices, p.triangles, v.first, v.count)) return v.id;
+        return -1;
+      };
+      int crossed = first_crossing(b.lp);
+      if (crossed >= 0) {
+        // Keep as much of the 3D pattern as stays valid: loft through the
+        // first k layers only (the k-th extended straight to the slab's
+        // bottom), for the largest k whose volumes do not cross themselves.
+        b.reason = "lofted volume " + std::to_string(crossed) + " intersected itself with all " +
+                   std::to_string(s.layers.size()) + " layers";
+        b.lofted_layers = 1;
+        for (size_t k = s.layers.size() - 1; k >= 2; --k) {
+          CellsDoc part = s;
+          part.layers.resize(k);
+          LoftedPattern q = loft_cells(part, file);
+          if (first_crossing(q) < 0) {
+            b.lp = std::move(q);
+            b.lofted_layers = k;
+            break;
+          }
         }
-      }
-      if (lofted_layers == 1) {
-        lp = loft_cells(d, file, true);
-        walls = "straight";
-      }
-      if (!o.quiet) {
-        std::string what = lofted_layers == 1
-                               ? "writing straight walls from layer " + std::to_string(d.layers.front().index)
-                               : "lofting through the first " + std::to_string(lofted_layers) +
+        if (b.lofted_layers == 1) {
+          b.lp = loft_cells(s, file, true);
+          b.walls = "straight";
+        }
+        std::string what = b.lofted_layers == 1
+                               ? "writing straight walls from layer " + std::to_string(s.layers.front().index)
+                               : "lofting through the first " + std::to_string(b.lofted_layers) +
                                      " layers only, straight below";
-        std::fprintf(stderr,
-                     "crackmesh: warning: %s: lofted volume %d intersects itself (its layers' cracks move past "
-                     "each other); %s\n",
-                     file.c_str(), crossed, what.c_str());
+        b.warning = "lofted volume " + std::to_string(crossed) +
+                    " intersects itself (its layers' cracks move past each other); " + what;
       }
     }
+    return b;
+  };
+  Built best = build(o.simplify);
+  // The wall budget: a pattern with many short chains (glassy textures) can
+  // stay over it at the asked tolerance; coarser tolerances are tried, up to
+  // 4 times the asked one, and the first pattern within budget (else the
+  // leanest) is kept. PATTERN.json records the tolerance used.
+  const double max_tol = o.simplify * 4;
+  for (double tol = o.simplify; o.wall_budget > 0 && o.simplify > 0 && best.lp.wall_triangles > o.wall_budget &&
+                                tol < max_tol;) {
+    tol = std::min(tol * 1.25, max_tol);
+    Built b = build(tol);
+    if (b.lp.wall_triangles < best.lp.wall_triangles) best = std::move(b);
   }
+  if (!o.quiet) {
+    if (!best.warning.empty())
+      std::fprintf(stderr, "crackmesh: warning: %s: %s\n", file.c_str(), best.warning.c_str());
+    if (o.wall_budget > 0 && best.lp.wall_triangles > o.wall_budget)
+      std::fprintf(stderr, "crackmesh: warning: %s: %zu wall triangles, over the budget of %zu even at tolerance %g\n",
+                   file.c_str(), best.lp.wall_triangles, o.wall_budget, best.simp.tolerance);
+  }
+  LoftedPattern& lp = best.lp;
+  const std::string& walls = best.walls;
+  const std::string& reason = best.reason;
+  const size_t lofted_layers = best.lofted_layers;
+  const SimplifyStats& simp = best.simp;
 
   const fs::path json_dir = fs::absolute(json_path).lexically_normal().parent_path();
   auto rel = [&](const std::string& p) {
@@ -471,6 +512,13 @@ void run_crackmesh(const MeshOptions& o) {
   pj["walls_asked"] = o.walls;
   pj["walls_layers"] = static_cast<int>(lofted_layers);
   if (!reason.empty()) pj["walls_reason"] = reason;
+  pj["simplify"] = {{"tolerance", simp.tolerance},
+                    {"tolerance_asked", o.simplify},
+                    {"wall_budget", static_cast<long long>(o.wall_budget)},
+                    {"points_before", static_cast<long long>(simp.points_before)},
+                    {"points_after", static_cast<long long>(simp.points_after)},
+                    {"refused", static_cast<long long>(simp.refused)},
+                    {"max_deviation", simp.max_deviation}};
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   for (const Vec3& v : lp.vertices)
     for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], v[c]), hi[c] = std::max(hi[c], v[c]);
@@ -492,6 +540,7 @@ void run_crackmesh(const MeshOptions& o) {
   pj["stats"] = {{"vertices", static_cast<long long>(lp.vertices.size())},
                  {"triangles", static_cast<long long>(lp.triangles.size())},
                  {"wall_triangles", static_cast<long long>(lp.wall_triangles)},
+                 {"wall_triangles_unique", static_cast<long long>(lp.unique_wall_triangles)},
                  {"cap_triangles", static_cast<long long>(lp.cap_triangles)}};
   const std::string pattern = dump_canonical(pj);
   if (!o.debug_png.empty()) draw_pattern_png(lp, o.debug_png);

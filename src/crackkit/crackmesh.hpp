@@ -32,16 +32,18 @@ struct LoftedPattern {
   std::vector<Volume> volumes;
   std::vector<double> level_z;  // z of each ring level lofted through (surface first)
   double scale = 1;             // pattern units per grid unit (1 / (W - 1))
-  // Per chain, per level pair: how its wall was split (shared by both sides).
-  size_t wall_triangles = 0, cap_triangles = 0;
+  // Triangles in the OBJ: walls (counted in every volume that uses them, as
+  // the OBJ writes them), caps; and walls counted once however many volumes
+  // share them (what a cut against the pattern's walls meets).
+  size_t wall_triangles = 0, cap_triangles = 0, unique_wall_triangles = 0;
 };
 
 // Grid (PSLG) space -> pattern space, as crackmesh applies it.
 Vec2 to_pattern_xy(const CellsDoc& d, Vec2 grid);
 
 // Lofts every cell. Walls: for each chain and each pair of consecutive
-// levels, a triangle strip between the chain's two polylines resampled at
-// the union of their arc-length parameters, computed once per chain so the
+// levels, a triangle strip stitched between the chain's two polylines by
+// normalised arc length (no point added), computed once per chain so the
 // two volumes on either side use the same vertices and the same triangles
 // in opposite orientation. Ends: the cell's ring (with holes) at the top and
 // bottom levels, triangulated by CGAL constrained Delaunay. Throws
@@ -49,6 +51,9 @@ Vec2 to_pattern_xy(const CellsDoc& d, Vec2 grid);
 // straight: extrude layer 0's cells straight down through the slab instead
 // (prisms: never self-intersecting; see docs/crackmesh.md on lofted walls).
 LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straight = false);
+
+inline constexpr double kDefaultSimplify = 1.5;
+inline constexpr size_t kDefaultWallBudget = 1500;
 
 struct MeshOptions {
   std::vector<std::string> inputs;  // CELLS.json, or (with library) PATTERN.json files
@@ -59,6 +64,12 @@ struct MeshOptions {
   // auto: loft, and fall back to straight walls (with a warning) when a
   // lofted volume intersects itself; loft: always loft; straight: extrude layer 0.
   std::string walls = "auto";
+  // Chain simplification tolerance, grid units (crackkit/simplify.hpp); 0 = none.
+  // The default was measured on the shipped library (docs/crackmesh.md).
+  double simplify = kDefaultSimplify;
+  // Most wall triangles (as the OBJ counts them) a pattern may have before
+  // coarser tolerances are tried; 0 = no budget.
+  size_t wall_budget = kDefaultWallBudget;
   bool quiet = false;
 };
 void run_crackmesh(const MeshOptions& o);

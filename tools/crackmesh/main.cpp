@@ -18,6 +18,15 @@ int main(int argc, char** argv) {
                  "straight (with a warning)")
       ->check(CLI::IsMember({"auto", "loft", "straight"}))
       ->capture_default_str();
+  app.add_option("--simplify", o.simplify,
+                 "Chain simplification tolerance in grid units: crack, join and border polylines are simplified "
+                 "(Douglas-Peucker, topology-preserving, ends fixed) before walls are built; 0 = keep every grid step")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  app.add_option("--wall-budget", o.wall_budget,
+                 "Most wall triangles a pattern may have: over it, tolerances up to 4x --simplify are tried and the "
+                 "first pattern within budget is written; 0 = no budget")
+      ->capture_default_str();
   app.add_flag("--library", o.library, "Write library.json (crackkit.library) over the PATTERN.json files given");
   app.add_option("--debug-png", o.debug_png, "Also draw an exploded view of the volumes into this PNG");
   return tool.run(argc, argv, [&] {
