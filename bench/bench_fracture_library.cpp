@@ -28,8 +28,8 @@
 //   CRACKKIT_BENCH_ENTRIES   comma-separated texture/material/impact keys (default kSample)
 //   CRACKKIT_BENCH_MAX_TRIS  skip icospheres above this many triangles (default 1100000)
 //   CRACKKIT_BENCH_MESHES    0: skip the bundled meshes
-//   CRACKKIT_BENCH_NAIVE     all: naive baseline on every case up to CRACKKIT_BENCH_NAIVE_MAX_TRIS;
-//                            target (default): only the 100k x 32-volume case; 0: none
+//   CRACKKIT_BENCH_NAIVE     all (default): the naive baseline on every closed target up to
+//                            CRACKKIT_BENCH_NAIVE_MAX_TRIS; target: only the 100k x 32-volume case; 0: none
 //   CRACKKIT_BENCH_NAIVE_MAX_TRIS (default 120000)
 //   CRACKKIT_BENCH_REPS      repetitions of fracture() on targets up to 120k triangles (default 3;
 //                            larger targets run once)
@@ -151,6 +151,7 @@ struct Result {
   double place_ms = -1, wall_ms = -1, cpu_ms = -1, first_ms = -1, reps = 0;
   double rss0_mb = 0, peak_mb = 0;
   double naive_ms = -1, naive_cpu_ms = -1;
+  std::string naive_error;
   std::vector<std::pair<std::string, double>> stats;  // FractureStats, every numeric field
 };
 
@@ -210,14 +211,21 @@ void child_case(const Case& c, const Entry& e, int reps, int fd) {
     std::vector<std::pair<std::string, double>> st;
     bench_reflect::numeric_fields(r.stats, st);
     for (auto& [k, v] : st) o << "stat." << k << " " << v << "\n";
+    bool r_closed = r.closed_target;
     r = FractureResult{};
-    if (c.naive) {
+    if (c.naive && r_closed) {  // the baseline is for closed targets
       if constexpr (has_naive<Mesh>) {
-        double c0 = cpu_s();
-        auto w0 = Clock::now();
-        std::vector<double> nv = call_naive(target, e.pat, pl);
-        o << "naive_ms " << std::chrono::duration<double, std::milli>(Clock::now() - w0).count() << "\nnaive_cpu_ms "
-          << (cpu_s() - c0) * 1e3 << "\n";
+        try {
+          double c0 = cpu_s();
+          auto w0 = Clock::now();
+          std::vector<double> nv = call_naive(target, e.pat, pl);
+          o << "naive_ms " << std::chrono::duration<double, std::milli>(Clock::now() - w0).count() << "\nnaive_cpu_ms "
+            << (cpu_s() - c0) * 1e3 << "\n";
+        } catch (const std::exception& ex) {
+          std::string msg = ex.what();
+          std::replace(msg.begin(), msg.end(), '\n', ' ');
+          o << "naive_error " << msg << "\n";
+        }
       }
     }
   } catch (const std::exception& ex) {
@@ -294,6 +302,7 @@ Result run_forked(const Case& c, const Entry& e, int reps, double timeout_s) {
     else if (k == "peak_mb") res.peak_mb = x;
     else if (k == "naive_ms") res.naive_ms = x;
     else if (k == "naive_cpu_ms") res.naive_cpu_ms = x;
+    else if (k == "naive_error") res.naive_error = v;
   }
   if (timed_out) res.ok = false, res.error = "timed out after " + std::to_string(static_cast<int>(timeout_s)) + " s";
   else if (WIFSIGNALED(status)) res.ok = false, res.error = std::string("crashed: ") + strsignal(WTERMSIG(status));
@@ -371,7 +380,7 @@ int main(int argc, char** argv) {
   std::string self_dir = fs::canonical("/proc/self/exe").parent_path().string();
   const std::string fracture_tool = env_str("CRACKKIT_BENCH_FRACTURE", self_dir + "/fracture");
   const double max_tris = env_num("CRACKKIT_BENCH_MAX_TRIS", 1100000);
-  const std::string naive_mode = env_str("CRACKKIT_BENCH_NAIVE", "target");
+  const std::string naive_mode = env_str("CRACKKIT_BENCH_NAIVE", "all");
   const double naive_max = env_num("CRACKKIT_BENCH_NAIVE_MAX_TRIS", 120000);
   const int reps = std::max(1, static_cast<int>(env_num("CRACKKIT_BENCH_REPS", 3)));
   const double timeout_s = env_num("CRACKKIT_BENCH_CASE_TIMEOUT_S", 300);
@@ -502,7 +511,7 @@ int main(int argc, char** argv) {
                   e.triangles, e.wall_triangles < 0 ? "-" : std::to_string(e.wall_triangles).c_str(), r.error.c_str());
       continue;
     }
-    std::string naive = r.naive_ms > 0 ? fmt("%.1f", r.naive_ms) : "-";
+    std::string naive = r.naive_ms > 0 ? fmt("%.1f", r.naive_ms) : r.naive_error.empty() ? "-" : "error";
     std::string ratio = r.naive_ms > 0 ? fmt("%.1fx", r.naive_ms / r.wall_ms) : "-";
     std::printf("%-12s %-18s %4zu %6zu %6s %8.0f %6.0f %8.0f %6.2f %4.0f %8.2f %9.2f %9.2f %8.1f %8.1f %10s %8s\n",
                 c.name.c_str(), e.key.c_str(), e.pat.volumes.size(), e.triangles,
@@ -510,6 +519,10 @@ int main(int argc, char** argv) {
                 r.out_tris / std::max(r.tris, 1.0), r.open_pieces, r.place_ms, r.wall_ms, r.cpu_ms, r.peak_mb,
                 r.peak_mb - r.rss0_mb, naive.c_str(), ratio.c_str());
   }
+  for (size_t i = 0; i < cases.size(); ++i)
+    if (!results[i].naive_error.empty())
+      std::printf("naive baseline on %s x %s: %s\n", cases[i].name.c_str(), entries[cases[i].entry].key.c_str(),
+                  results[i].naive_error.c_str());
   std::printf("p_tris: the pattern's triangles (every volume's); walls: PATTERN.json stats.wall_triangles;\n"
               "out/in: the pieces' triangles over the target's; open: pieces of a closed target not closed;\n"
               "place_ms: ray_hit + place_pattern; rss_MB: the case's peak RSS (its own process: target,\n"
