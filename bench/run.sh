@@ -12,6 +12,7 @@
 # when a program or script itself failed.
 # BENCH_ONLY="bench_fracture_library crackview" runs only those (names without
 # .bench.sh); the programs' own settings (CRACKKIT_BENCH_*) are in docs/bench.md.
+# BENCH_COMMIT names the code measured when the tree is not a git checkout.
 set -euo pipefail
 bin=$(cd "$1" && pwd); outdir=$2; mkdir -p "$outdir"; outdir=$(cd "$outdir" && pwd)
 src=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,7 +21,7 @@ ran=()
 only=${BENCH_ONLY:-}
 wanted() { [ -z "$only" ] || [[ " $only " == *" $1 "* ]]; }
 
-commit=$(git -C "$src" describe --always --dirty --abbrev=12 2>/dev/null || echo unknown)
+commit=${BENCH_COMMIT:-$(git -C "$src" describe --always --dirty --abbrev=12 2>/dev/null || echo unknown)}
 started=$(date -u '+%Y-%m-%d %H:%M:%S UTC')
 echo "crackkit bench, $started, commit $commit, $(nproc) cores ($(uname -m))"
 
