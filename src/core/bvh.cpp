@@ -22,6 +22,7 @@ struct Box {
     }
   }
   void add(const Box& b) {
+    if (b.lo.x > b.hi.x) return;  // empty: its sentinel corners are no points
     add(b.lo);
     add(b.hi);
   }

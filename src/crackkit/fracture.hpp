@@ -7,12 +7,13 @@
 //   crackkit::Mesh target = crackkit::read_mesh("cup.obj");
 //   crackkit::Library lib = crackkit::read_library("library.json");
 //   crackkit::FractureOptions opt;                       // force 1, seed 1, density 1
-//   crackkit::SurfaceHit hit = crackkit::snap_to_surface(target, {0, 0.1, 0.5});
-//   // or: auto hit = crackkit::ray_hit(target, origin, dir);  (std::optional)
+//   crackkit::TargetQueries q(target);                   // BVH, bounds: once per target
+//   crackkit::SurfaceHit hit = crackkit::snap_to_surface(q, {0, 0.1, 0.5});
+//   // or: auto hit = crackkit::ray_hit(q, origin, dir);  (std::optional)
 //   size_t e = crackkit::choose_library_entry(lib, opt.texture, opt.material,
-//                                             crackkit::surface_uv(target, hit));
+//                                             crackkit::surface_uv(q, hit));
 //   crackkit::Pattern pat = crackkit::read_pattern(lib.entries[e].pattern);
-//   crackkit::Placement pl = crackkit::place_pattern(target, pat, hit, std::nullopt, opt);
+//   crackkit::Placement pl = crackkit::place_pattern(q, pat, hit, std::nullopt, opt);
 //   crackkit::FractureResult r = crackkit::fracture(target, pat, pl, opt);
 //   // r.pieces[i].mesh is in world coordinates; r.pieces[i].velocity etc.
 //
@@ -32,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "crackkit/bvh.hpp"
 #include "crackkit/mesh.hpp"
 #include "crackkit/pattern.hpp"
 #include "crackkit/vec.hpp"
@@ -71,19 +73,44 @@ struct SurfaceHit {
   double distance = 0;    // from the query point (snap) or ray origin (ray_hit)
 };
 
-// Nearest surface point to `p` (brute force over triangles; exact-enough
-// double arithmetic). Throws Error(BadInput, "", "impact ... is far from the
+// Per-target data for the surface queries, built once and kept between
+// impacts (crackview's CrackSession and the fracture tool hold one): a BVH over
+// the target's triangles (crackkit/bvh.hpp) and its bounding box. It refers to
+// `mesh`, which must outlive it unchanged. Every query on it returns exactly
+// what the Mesh overload (a scan over every triangle) returns.
+class TargetQueries {
+ public:
+  explicit TargetQueries(const Mesh& mesh);
+  TargetQueries(Mesh&&) = delete;  // it would refer to a temporary
+  const Mesh& mesh() const { return *mesh_; }
+  const TriangleBvh& bvh() const { return bvh_; }
+  const Bounds& bounds() const { return bounds_; }  // bounds_of(mesh.positions)
+
+ private:
+  const Mesh* mesh_;
+  TriangleBvh bvh_;
+  Bounds bounds_;
+};
+
+// Nearest surface point to `p` (exact-enough double arithmetic; ties: the
+// lowest triangle id). Throws Error(BadInput, "", "impact ... is far from the
 // surface ...") when the distance exceeds `max_distance` (< 0: no limit;
-// the tool uses 10% of the target's bounding-box diagonal).
+// the tool uses 10% of the target's bounding-box diagonal). The Mesh overload
+// scans every triangle (the reference; fine for one query); the TargetQueries
+// one walks the BVH.
+SurfaceHit snap_to_surface(const TargetQueries& q, Vec3 p, double max_distance = -1);
 SurfaceHit snap_to_surface(const Mesh& m, Vec3 p, double max_distance = -1);
 
-// First hit of the ray origin + t*dir, t > 0 (Moeller-Trumbore); nullopt on a miss.
+// First hit of the ray origin + t*dir, 0 < t < 1e300, both faces
+// (Moeller-Trumbore; ties: the lowest triangle id); nullopt on a miss.
+std::optional<SurfaceHit> ray_hit(const TargetQueries& q, Vec3 origin, Vec3 dir);
 std::optional<SurfaceHit> ray_hit(const Mesh& m, Vec3 origin, Vec3 dir);
 
 // The (u,v) used to pick a library entry (report §4.4.1): the mesh's own UV at
 // the hit (barycentric) when it has UVs; otherwise a planar projection on the
 // two largest axes of the target's bounding box (u along the largest, v along
 // the second, both in [0,1], v = 1 at the top of the box along that axis).
+Vec2 surface_uv(const TargetQueries& q, const SurfaceHit& hit);
 Vec2 surface_uv(const Mesh& m, const SurfaceHit& hit);
 
 // Index of the library entry to use: among entries whose texture equals
@@ -125,7 +152,11 @@ struct Placement {
 // scale_z = depth / pattern.depth. The x axis is the world axis least aligned
 // with the direction, made orthogonal, then spun by spin_deg about the direction.
 // `reference_bounds`: size from these bounds instead of the target's (multiple
-// impacts size every pattern by the original object).
+// impacts size every pattern by the original object). The thickness ray walks
+// the BVH of `q`; the Mesh overload scans the triangles (same placement).
+Placement place_pattern(const TargetQueries& q, const Pattern& pattern, const SurfaceHit& hit,
+                        std::optional<Vec3> direction, const FractureOptions& opt,
+                        const Bounds* reference_bounds = nullptr);
 Placement place_pattern(const Mesh& target, const Pattern& pattern, const SurfaceHit& hit,
                         std::optional<Vec3> direction, const FractureOptions& opt,
                         const Bounds* reference_bounds = nullptr);

@@ -82,8 +82,14 @@ class CrackSession {
  public:
   // `target` must be a Target object (its parts merged into one mesh).
   explicit CrackSession(const SceneObject& target);
+  // Not copied or moved: the queries refer to the session's own mesh.
+  CrackSession(const CrackSession&) = delete;
+  CrackSession& operator=(const CrackSession&) = delete;
   const Mesh& mesh() const { return mesh_; }
-  const TriangleBvh& bvh() const { return bvh_; }
+  // The target's BVH and bounds, built once: picking, snapping and the
+  // placement's thickness ray all use it, crack after crack.
+  const TargetQueries& queries() const { return *queries_; }
+  const TriangleBvh& bvh() const { return queries_->bvh(); }
   // The nearest surface hit of a ray, as the fracture library wants it.
   std::optional<SurfaceHit> pick(const Ray& ray) const;
   // Snaps a point (--impact X,Y,Z) to the surface; throws like snap_to_surface.
@@ -103,7 +109,7 @@ class CrackSession {
 
  private:
   Mesh mesh_;
-  TriangleBvh bvh_;
+  std::unique_ptr<TargetQueries> queries_;  // on mesh_
   std::vector<std::pair<std::string, std::unique_ptr<Pattern>>> patterns_;
 };
 

@@ -33,7 +33,39 @@ SurfaceHit make_hit(const Mesh& m, int t, Vec3 p, double dist) {
   return h;
 }
 
+// The snap's result once the nearest triangle `bt` (closest point bp, squared
+// distance d2) is known; bt < 0: none (non-finite coordinates).
+SurfaceHit finish_snap(const Mesh& m, Vec3 p, double max_distance, int bt, Vec3 bp, double d2) {
+  if (bt < 0) fail_input("", "the impact has no nearest surface point (coordinates not finite)");
+  double dist = std::sqrt(d2);
+  if (max_distance >= 0 && dist > max_distance) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "impact %g,%g,%g is %g from the surface (more than %g, 10%% of the target's size)",
+                  p.x, p.y, p.z, dist, max_distance);
+    fail_input("", buf);
+  }
+  return make_hit(m, bt, bp, dist);
+}
+
+// The exclusive upper end of ray_hit's t (the scan's starting "best").
+const double kRayTmax = std::nextafter(1e300, 0.0);
+
+Vec2 surface_uv_in(const Mesh& m, const Bounds& b, const SurfaceHit& hit) {
+  if (m.has_uvs() && hit.triangle >= 0) {
+    const auto& tr = m.triangles[hit.triangle];
+    const Vec3& w = hit.barycentric;
+    return m.uvs[tr[0]] * w.x + m.uvs[tr[1]] * w.y + m.uvs[tr[2]] * w.z;
+  }
+  int ax[3] = {0, 1, 2};
+  Vec3 ext = b.hi - b.lo;
+  std::stable_sort(ax, ax + 3, [&](int i, int j) { return ext[i] > ext[j]; });
+  auto frac = [&](int k) { return ext[k] > 0 ? (hit.point[k] - b.lo[k]) / ext[k] : 0.5; };
+  return {frac(ax[0]), frac(ax[1])};
+}
+
 }  // namespace
+
+TargetQueries::TargetQueries(const Mesh& mesh) : mesh_(&mesh), bvh_(mesh), bounds_(bounds_of(mesh.positions)) {}
 
 SurfaceHit snap_to_surface(const Mesh& m, Vec3 p, double max_distance) {
   if (m.triangles.empty()) fail_input("", "the target has no triangles");
@@ -47,14 +79,15 @@ SurfaceHit snap_to_surface(const Mesh& m, Vec3 p, double max_distance) {
     double d2 = dot(d, d);
     if (d2 < best) best = d2, bt = static_cast<int>(t), bp = q;
   }
-  double dist = std::sqrt(best);
-  if (max_distance >= 0 && dist > max_distance) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "impact %g,%g,%g is %g from the surface (more than %g, 10%% of the target's size)",
-                  p.x, p.y, p.z, dist, max_distance);
-    fail_input("", buf);
-  }
-  return make_hit(m, bt, bp, dist);
+  return finish_snap(m, p, max_distance, bt, bp, best);
+}
+
+SurfaceHit snap_to_surface(const TargetQueries& q, Vec3 p, double max_distance) {
+  const Mesh& m = q.mesh();
+  if (m.triangles.empty()) fail_input("", "the target has no triangles");
+  auto c = q.bvh().closest(p);  // the scan's candidates: d2 < 1e300, ties to the lowest id
+  if (!c) return finish_snap(m, p, max_distance, -1, {}, 0);
+  return finish_snap(m, p, max_distance, c->triangle, c->point, c->distance2);
 }
 
 std::optional<SurfaceHit> ray_hit(const Mesh& m, Vec3 origin, Vec3 dir) {
@@ -69,19 +102,18 @@ std::optional<SurfaceHit> ray_hit(const Mesh& m, Vec3 origin, Vec3 dir) {
   return make_hit(m, bt, origin + dir * best, best * length(dir));
 }
 
-Vec2 surface_uv(const Mesh& m, const SurfaceHit& hit) {
-  if (m.has_uvs() && hit.triangle >= 0) {
-    const auto& tr = m.triangles[hit.triangle];
-    const Vec3& w = hit.barycentric;
-    return m.uvs[tr[0]] * w.x + m.uvs[tr[1]] * w.y + m.uvs[tr[2]] * w.z;
-  }
-  Bounds b = bounds_of(m.positions);
-  int ax[3] = {0, 1, 2};
-  Vec3 ext = b.hi - b.lo;
-  std::stable_sort(ax, ax + 3, [&](int i, int j) { return ext[i] > ext[j]; });
-  auto frac = [&](int k) { return ext[k] > 0 ? (hit.point[k] - b.lo[k]) / ext[k] : 0.5; };
-  return {frac(ax[0]), frac(ax[1])};
+std::optional<SurfaceHit> ray_hit(const TargetQueries& q, Vec3 origin, Vec3 dir) {
+  auto h = q.bvh().intersect(Ray{origin, dir}, kRayTmax);
+  if (!h) return std::nullopt;
+  return make_hit(q.mesh(), h->triangle, origin + dir * h->t, h->t * length(dir));
 }
+
+Vec2 surface_uv(const Mesh& m, const SurfaceHit& hit) {
+  if (m.has_uvs() && hit.triangle >= 0) return surface_uv_in(m, Bounds{}, hit);
+  return surface_uv_in(m, bounds_of(m.positions), hit);
+}
+
+Vec2 surface_uv(const TargetQueries& q, const SurfaceHit& hit) { return surface_uv_in(q.mesh(), q.bounds(), hit); }
 
 std::string target_texture_in_library(const Mesh& target, const Library& lib) {
   for (const Material& m : target.materials)
@@ -123,8 +155,13 @@ Vec3 Placement::to_pattern(Vec3 w) const {
   return {dot(d, axis_x) / scale_xy, dot(d, axis_y) / scale_xy, dot(d, -direction) / scale_z};
 }
 
-Placement place_pattern(const Mesh& target, const Pattern& pattern, const SurfaceHit& hit,
-                        std::optional<Vec3> direction, const FractureOptions& opt, const Bounds* reference_bounds) {
+namespace {
+
+// place_pattern on a target given by its bounds (`target_bounds()`, called
+// only without reference bounds) and its ray query.
+template <class TargetBounds, class RayFn>
+Placement place(TargetBounds target_bounds, RayFn ray, const Pattern& pattern, const SurfaceHit& hit,
+                std::optional<Vec3> direction, const FractureOptions& opt, const Bounds* reference_bounds) {
   if (!(opt.force > 0) || !std::isfinite(opt.force)) fail_usage("--force: must be a positive number");
   Placement pl;
   pl.origin = hit.point;
@@ -150,7 +187,7 @@ Placement place_pattern(const Mesh& target, const Pattern& pattern, const Surfac
   pl.axis_y = y * cs - x * sn;
   pl.force = opt.force;
 
-  Bounds b = reference_bounds ? *reference_bounds : bounds_of(target.positions);
+  Bounds b = reference_bounds ? *reference_bounds : target_bounds();
   double D = max_extent(b);
   if (!(D > 0)) fail_input("", "the target is degenerate (zero size)");
   if (!(D < 1e100) || !std::isfinite(length(b.hi - b.lo)))
@@ -160,7 +197,7 @@ Placement place_pattern(const Mesh& target, const Pattern& pattern, const Surfac
   double thick = 0;
   {
     Vec3 o = hit.point + d * (1e-9 * D);
-    auto h = ray_hit(target, o, d);
+    auto h = ray(o, d);
     thick = h ? h->distance : D;
   }
   double depth_world = opt.force * std::max(1.2 * thick, 0.25 * pl.scale_xy);
@@ -184,6 +221,20 @@ Placement place_pattern(const Mesh& target, const Pattern& pattern, const Surfac
     pl.lift = 0.25 * pl.scale_xy / pl.scale_z;
   }
   return pl;
+}
+
+}  // namespace
+
+Placement place_pattern(const Mesh& target, const Pattern& pattern, const SurfaceHit& hit,
+                        std::optional<Vec3> direction, const FractureOptions& opt, const Bounds* reference_bounds) {
+  return place([&] { return bounds_of(target.positions); }, [&](Vec3 o, Vec3 d) { return ray_hit(target, o, d); },
+               pattern, hit, direction, opt, reference_bounds);
+}
+
+Placement place_pattern(const TargetQueries& q, const Pattern& pattern, const SurfaceHit& hit,
+                        std::optional<Vec3> direction, const FractureOptions& opt, const Bounds* reference_bounds) {
+  return place([&] { return q.bounds(); }, [&](Vec3 o, Vec3 d) { return ray_hit(q, o, d); }, pattern, hit,
+               direction, opt, reference_bounds);
 }
 
 }  // namespace crackkit

@@ -230,24 +230,25 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
   for (size_t i = 0; i < asked.size(); ++i) {
     // Later impacts hit the pieces as they lie (the report's multiple impacts).
     Mesh surface = i == 0 ? target : combine(result.pieces);
+    TargetQueries queries(surface);  // BVH for the snap and the thickness ray
     SurfaceHit hit;
     Json req;
     if (asked[i].first) {
       const auto& ry = *job.ray;
       Vec3 o{ry[0], ry[1], ry[2]}, d{ry[3], ry[4], ry[5]};
-      auto h = ray_hit(surface, o, d);
+      auto h = ray_hit(queries, o, d);
       if (!h) fail_input(job.target, "the --ray misses the target");
       hit = *h;
       req = Json{{"ray", Json::array({ry[0], ry[1], ry[2], ry[3], ry[4], ry[5]})}};
     } else {
       try {
-        hit = snap_to_surface(surface, asked[i].second, 0.1 * diag);
+        hit = snap_to_surface(queries, asked[i].second, 0.1 * diag);
       } catch (const Error& e) {
         fail_input(job.target, e.what());
       }
       req = Json{{"point", vec(asked[i].second)}};
     }
-    Vec2 uv = surface_uv(surface, hit);
+    Vec2 uv = surface_uv(queries, hit);
     std::string pattern_path = job.pattern;
     Json entry = nullptr;
     if (!job.library.empty()) {
@@ -263,7 +264,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
     const Pattern& pat = it->second;
     FractureOptions opt = job.options;
     if (!opt.spin_deg) opt.seed = job.options.seed + i;  // each impact its own spin, still seeded
-    Placement pl = place_pattern(surface, pat, hit, job.direction, opt, &ref);
+    Placement pl = place_pattern(queries, pat, hit, job.direction, opt, &ref);
     if (i == 0) {
       first_pl = pl;
       try {

@@ -316,11 +316,11 @@ CrackSession::CrackSession(const SceneObject& target) {
     for (const auto& p : target.parts) parts.push_back({p.name, p.mesh, Json::object(), {}});
     mesh_ = merge_parts(parts);
   }
-  bvh_.build(mesh_.positions, mesh_.triangles);
+  queries_ = std::make_unique<TargetQueries>(mesh_);
 }
 
 std::optional<SurfaceHit> CrackSession::pick(const Ray& ray) const {
-  auto h = bvh_.intersect(ray);
+  auto h = queries_->bvh().intersect(ray);
   if (!h) return std::nullopt;
   SurfaceHit s;
   s.point = h->point;
@@ -340,14 +340,14 @@ std::optional<SurfaceHit> CrackSession::pick(const Ray& ray) const {
 }
 
 SurfaceHit CrackSession::snap(Vec3 p) const {
-  Bounds b = bounds(mesh_);
-  return snap_to_surface(mesh_, p, 0.1 * length(b.hi - b.lo));
+  const Bounds& b = queries_->bounds();
+  return snap_to_surface(*queries_, p, 0.1 * length(b.hi - b.lo));
 }
 
 CrackSession::Preview CrackSession::preview(const Library& lib, const SurfaceHit& hit, const FractureOptions& opt) {
   Preview pv;
   pv.hit = hit;
-  pv.entry = choose_library_entry(lib, opt.texture, opt.material, surface_uv(mesh_, hit));
+  pv.entry = choose_library_entry(lib, opt.texture, opt.material, surface_uv(*queries_, hit));
   const std::string& path = lib.entries[pv.entry].pattern;
   const Pattern* pat = nullptr;
   for (const auto& [p, ptr] : patterns_)
@@ -357,7 +357,7 @@ CrackSession::Preview CrackSession::preview(const Library& lib, const SurfaceHit
     pat = patterns_.back().second.get();
   }
   pv.pattern = pat;
-  pv.placement = place_pattern(mesh_, *pat, hit, std::nullopt, opt);
+  pv.placement = place_pattern(*queries_, *pat, hit, std::nullopt, opt);
   for (const auto& v : pat->volumes) {
     uint32_t base = static_cast<uint32_t>(pv.volumes.positions.size());
     for (const Vec3& p : v.mesh.positions) pv.volumes.positions.push_back(pv.placement.to_world(p));
