@@ -33,6 +33,24 @@ inline void pslg_planar(const Pslg& p, const std::string& what) {
   }
 }
 
+// The chains of every layer of a cells document (e.g. after simplification)
+// form a strict PSLG: no crossing, overlap or touch but at shared end points.
+inline void chains_planar(const CellsDoc& d, const std::string& what) {
+  for (const CellsLayer& L : d.layers) {
+    std::vector<Vec2> pts;
+    std::map<std::pair<double, double>, int> id;
+    std::vector<std::array<int, 2>> segs;
+    auto vid = [&](Vec2 p) {
+      auto [it, fresh] = id.emplace(std::make_pair(p.x, p.y), static_cast<int>(pts.size()));
+      if (fresh) pts.push_back(p);
+      return it->second;
+    };
+    for (const auto& cp : L.chain_points)
+      for (size_t i = 0; i + 1 < cp.size(); ++i) segs.push_back({vid(cp[i]), vid(cp[i + 1])});
+    EXPECT_EQ(cells::check_strict_pslg(pts, segs), "") << what << " layer " << L.index;
+  }
+}
+
 // Sum of cell areas = enclosed area; every chain side belongs to one cell or
 // the outside, and no chain has the outside on both sides unless listed as
 // such; dangling chains have their cell on both sides.

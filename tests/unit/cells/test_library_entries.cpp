@@ -6,6 +6,9 @@
 // consistently oriented and positive; shared walls identical with opposite
 // orientation; volumes sum to enclosed area x depth where the enclosure's
 // walls are vertical (rect, extend, and clockwise joins shared by all layers).
+// All of it after crackmesh's chain simplification (default tolerance), whose
+// ends must stay and whose layers must stay planar. And the shipped library
+// itself (`make lib`'s rules, built here): every entry within the wall budget.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -15,7 +18,10 @@
 #include "cells_check.hpp"
 #include "crackkit/enclose.hpp"
 #include "crackkit/error.hpp"
+#include "crackkit/json.hpp"
+#include "crackkit/files.hpp"
 #include "crackkit/pattern.hpp"
+#include "crackkit/simplify.hpp"
 
 using namespace crackkit;
 namespace fs = std::filesystem;
@@ -77,6 +83,20 @@ void check_entry(const Entry& e, int* vertical) {
   cells_check::rings_simple(d, what);  // no pinch left (src/cells/pinch.cpp)
   g_pinches += d.pinches_resolved;
   EXPECT_TRUE(d.layers[0].outside_dangling.empty() || mode != EncloseMode::Clockwise) << what;
+  {
+    // What crackmesh lofts: the simplified chains.
+    const CellsDoc grid = d;
+    simplify_chains(d, kDefaultSimplify);
+    for (size_t l = 0; l < d.layers.size(); ++l)
+      for (size_t c = 0; c < d.chains.size(); ++c) {
+        const auto &a = grid.layers[l].chain_points[c], &b = d.layers[l].chain_points[c];
+        ASSERT_GE(b.size(), 2u) << what;
+        EXPECT_TRUE(a.front() == b.front() && a.back() == b.back()) << what << ": chain " << c << " moved an end";
+      }
+    cells_check::chains_planar(d, what + " simplified");
+    cells_check::cells_tile(d, what + " simplified");
+    cells_check::rings_simple(d, what + " simplified");
+  }
   LoftedPattern lp = loft_cells(d, "cells.json");
   auto s = cells_check::loft_valid(lp, what);
   // Lofted walls can cross where a layer's cracks move past each other;
@@ -147,4 +167,31 @@ TEST(LibraryEntries, RectExtendAndOneLayer) {
     check_entry({t, "glass", 0.5, 0.5, EncloseMode::Clockwise, 1}, &vertical);
   }
   EXPECT_GE(vertical, 6);  // rect and extend always
+}
+
+// The library `make lib` ships, built here by its own rules (mk/library.mk,
+// debug pictures off): every entry is a valid pattern whose walls are within
+// crackmesh's default wall budget (stats.wall_triangles, as the OBJ has them).
+TEST(LibraryEntries, ShippedLibraryIsLean) {
+  fs::path out = scratch() / "shipped";
+  std::string cmd = "make --no-print-directory -s -j2 -C " + std::string(CRACKKIT_SOURCE_DIR) +
+                    " -f mk/pipeline.mk BIN=" + std::string(CRACKKIT_BIN_DIR) + " OUT=" + out.string() +
+                    " LIB_DEBUG_PNG=0 library >/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  Library lib = read_library((out / "lib" / "library.json").string());
+  ASSERT_GE(lib.entries.size(), 75u);
+  std::vector<long long> walls;
+  for (const LibraryEntry& e : lib.entries) {
+    Json j = parse_json(read_file(e.pattern), e.pattern);
+    const long long w = j["stats"]["wall_triangles"].get<long long>();
+    EXPECT_LE(w, static_cast<long long>(kDefaultWallBudget)) << e.pattern;
+    EXPECT_LE(j["simplify"]["max_deviation"].get<double>(), j["simplify"]["tolerance"].get<double>()) << e.pattern;
+    walls.push_back(w);
+    Pattern p = read_pattern(e.pattern);
+    for (const PatternVolume& v : p.volumes) EXPECT_TRUE(is_closed_manifold(v.mesh)) << e.pattern << " volume " << v.id;
+  }
+  std::sort(walls.begin(), walls.end());
+  std::printf("%zu entries: wall triangles min %lld, median %lld, max %lld\n", walls.size(), walls.front(),
+              walls[walls.size() / 2], walls.back());
+  fs::remove_all(out);
 }
