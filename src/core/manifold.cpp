@@ -26,6 +26,14 @@ uint64_t bits(double d) {
   return u;
 }
 
+// One triangle's use of one undirected edge.
+struct Use {
+  uint64_t edge;  // lo << 32 | hi
+  uint32_t tri;
+  bool forward;   // used lo -> hi
+  bool operator<(const Use& o) const { return edge != o.edge ? edge < o.edge : tri < o.tri; }
+};
+
 }  // namespace
 
 PositionTopology topology_by_position(const std::vector<Vec3>& positions,
@@ -46,42 +54,42 @@ PositionTopology topology_by_position(const std::vector<Vec3>& positions,
     if (fresh) welded.push_back(p);
     return id[i] = it->second;
   };
-  std::vector<uint64_t> directed, tris;
-  directed.reserve(triangles.size() * 3);
-  std::vector<std::array<uint32_t, 3>> w;
-  w.reserve(triangles.size());
-  for (const auto& t : triangles) {
-    std::array<uint32_t, 3> a{weld(t[0]), weld(t[1]), weld(t[2])};
+  std::vector<Use> uses;
+  uses.reserve(triangles.size() * 3);
+  for (uint32_t t = 0; t < triangles.size(); ++t) {
+    const auto& tr = triangles[t];
+    uint32_t a[3] = {weld(tr[0]), weld(tr[1]), weld(tr[2])};
     Vec3 n = cross(welded[a[1]] - welded[a[0]], welded[a[2]] - welded[a[0]]);
     if (n.x == 0 && n.y == 0 && n.z == 0) ++r.zero_area;
-    w.push_back(a);
-    for (int k = 0; k < 3; ++k) directed.push_back((static_cast<uint64_t>(a[k]) << 32) | a[(k + 1) % 3]);
+    for (int k = 0; k < 3; ++k) {
+      uint32_t p = a[k], q = a[(k + 1) % 3];
+      uses.push_back({(static_cast<uint64_t>(std::min(p, q)) << 32) | std::max(p, q), t, p < q});
+    }
   }
   r.vertices = welded.size();
-  std::sort(directed.begin(), directed.end());
-  for (size_t i = 0; i < directed.size();) {
+  std::sort(uses.begin(), uses.end());
+  // Per edge: its uses. A closed, oriented edge has two, one each way; two
+  // triangles that share all three of their edges are the same triangle twice.
+  std::vector<uint32_t> partner(triangles.size() * 3, UINT32_MAX);
+  std::vector<uint8_t> slot(triangles.size(), 0);
+  for (size_t i = 0; i < uses.size();) {
     size_t j = i;
-    while (j < directed.size() && directed[j] == directed[i]) ++j;
-    if (j - i > 1) r.misoriented_edges += 1;
+    int fwd = 0;
+    while (j < uses.size() && uses[j].edge == uses[i].edge) fwd += uses[j++].forward;
+    size_t n = j - i;
+    if (n == 1) ++r.boundary_edges;
+    if (n > 2) ++r.overused_edges;
+    if (fwd > 1 || static_cast<int>(n) - fwd > 1) ++r.misoriented_edges;
+    if (n == 2) {
+      uint32_t a = uses[i].tri, b = uses[i + 1].tri;
+      partner[a * 3 + slot[a]++] = b;
+      partner[b * 3 + slot[b]++] = a;
+    }
     i = j;
   }
-  // Undirected use counts.
-  for (uint64_t& e : directed) {
-    uint64_t a = e >> 32, b = e & 0xffffffffu;
-    e = (std::min(a, b) << 32) | std::max(a, b);
-  }
-  std::sort(directed.begin(), directed.end());
-  for (size_t i = 0; i < directed.size();) {
-    size_t j = i;
-    while (j < directed.size() && directed[j] == directed[i]) ++j;
-    if (j - i == 1) ++r.boundary_edges;
-    if (j - i > 2) ++r.overused_edges;
-    i = j;
-  }
-  for (auto& a : w) std::sort(a.begin(), a.end());
-  std::sort(w.begin(), w.end());
-  for (size_t i = 1; i < w.size(); ++i)
-    if (w[i] == w[i - 1]) ++r.duplicate_triangles;
+  for (uint32_t t = 0; t < triangles.size(); ++t)
+    if (slot[t] == 3 && partner[t * 3] == partner[t * 3 + 1] && partner[t * 3] == partner[t * 3 + 2] && t < partner[t * 3])
+      ++r.duplicate_triangles;
   return r;
 }
 

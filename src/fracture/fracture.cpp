@@ -158,14 +158,6 @@ struct VKey {
     return pos == o.pos && mat == o.mat && std::memcmp(n, o.n, sizeof n) == 0 && std::memcmp(uv, o.uv, sizeof uv) == 0;
   }
 };
-struct VKeyHash {
-  size_t operator()(const VKey& k) const {
-    uint64_t h = k.pos * 0x9E3779B97F4A7C15ULL ^ static_cast<uint64_t>(k.mat);
-    for (uint64_t v : k.n) h = (h ^ v) * 0x100000001B3ULL;
-    for (uint64_t v : k.uv) h = (h ^ v) * 0x100000001B3ULL;
-    return static_cast<size_t>(h ^ (h >> 29));
-  }
-};
 
 // A piece under construction: welded geometry kept beside the attributed mesh
 // (the mesh splits vertices at attribute seams; the geometry does not).
@@ -181,22 +173,29 @@ Work attribute(const SplitPart& part, const std::vector<uint32_t>& tris, const S
   Work w;
   Mesh& out = w.piece.mesh;
   out.materials = materials;
-  std::unordered_map<VKey, uint32_t, VKeyHash> vindex;
-  std::unordered_map<uint32_t, uint32_t> gindex;
+  // Output vertices at one position, chained from that position: a vertex is
+  // shared when material, normal and UV are the same bits.
+  std::vector<uint32_t> head(part.mesh.points.size(), UINT32_MAX), next, gindex(part.mesh.points.size(), UINT32_MAX);
+  std::vector<VKey> keys;
   auto vertex = [&](uint32_t gpos, int mat, Vec3 n, Vec2 uv) {
     VKey k{gpos, mat, {bits(n.x), bits(n.y), bits(n.z)}, {bits(uv.x), bits(uv.y)}};
-    auto [it, fresh] = vindex.try_emplace(k, static_cast<uint32_t>(out.positions.size()));
-    if (fresh) {
-      out.positions.push_back(part.mesh.points[gpos]);
-      out.normals.push_back(n);
-      out.uvs.push_back(uv);
-    }
-    return it->second;
+    for (uint32_t v = head[gpos]; v != UINT32_MAX; v = next[v])
+      if (keys[v] == k) return v;
+    auto v = static_cast<uint32_t>(out.positions.size());
+    out.positions.push_back(part.mesh.points[gpos]);
+    out.normals.push_back(n);
+    out.uvs.push_back(uv);
+    keys.push_back(k);
+    next.push_back(head[gpos]);
+    head[gpos] = v;
+    return v;
   };
   auto gvertex = [&](uint32_t gpos) {
-    auto [it, fresh] = gindex.try_emplace(gpos, static_cast<uint32_t>(w.geo.points.size()));
-    if (fresh) w.geo.points.push_back(part.mesh.points[gpos]);
-    return it->second;
+    if (gindex[gpos] == UINT32_MAX) {
+      gindex[gpos] = static_cast<uint32_t>(w.geo.points.size());
+      w.geo.points.push_back(part.mesh.points[gpos]);
+    }
+    return gindex[gpos];
   };
   for (uint32_t t : tris) {
     const auto& tr = part.mesh.tris[t];
@@ -241,24 +240,28 @@ std::vector<std::vector<uint32_t>> islands(const GeoMesh& g) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
   };
-  std::unordered_map<EdgeKey, uint32_t> first;
-  first.reserve(g.tris.size() * 3);
+  std::vector<std::pair<EdgeKey, uint32_t>> uses;  // (undirected edge, triangle), sorted: a triangle meets the ones beside it
+  uses.reserve(g.tris.size() * 3);
   for (uint32_t t = 0; t < g.tris.size(); ++t)
     for (int k = 0; k < 3; ++k) {
       uint32_t a = g.tris[t][k], b = g.tris[t][(k + 1) % 3];
-      auto [it, fresh] = first.try_emplace(edge_key(std::min(a, b), std::max(a, b)), t);
-      if (!fresh) {
-        uint32_t x = find(it->second), y = find(t);
-        if (x != y) parent[std::max(x, y)] = std::min(x, y);
-      }
+      uses.emplace_back(edge_key(std::min(a, b), std::max(a, b)), t);
+    }
+  std::sort(uses.begin(), uses.end());
+  for (size_t i = 1; i < uses.size(); ++i)
+    if (uses[i].first == uses[i - 1].first) {
+      uint32_t x = find(uses[i - 1].second), y = find(uses[i].second);
+      if (x != y) parent[std::max(x, y)] = std::min(x, y);
     }
   std::vector<std::vector<uint32_t>> out;
-  std::unordered_map<uint32_t, size_t> which;
+  std::vector<uint32_t> which(g.tris.size(), UINT32_MAX);
   for (uint32_t t = 0; t < g.tris.size(); ++t) {
     uint32_t r = find(t);
-    auto [it, fresh] = which.try_emplace(r, out.size());
-    if (fresh) out.emplace_back();
-    out[it->second].push_back(t);
+    if (which[r] == UINT32_MAX) {
+      which[r] = static_cast<uint32_t>(out.size());
+      out.emplace_back();
+    }
+    out[which[r]].push_back(t);
   }
   return out;
 }
@@ -300,11 +303,19 @@ void measure(Work& w, bool closed_target, double density) {
     pc.centroid = pc.area > 0 ? ref + aacc / pc.area : ref;
     pc.mass = density * pc.area;
   }
-  // Closed as an engine sees it: welded by position, as doubles and as the
-  // floats a glTF stores (re-centred at the centroid, as the writer does).
-  auto ok = [&](const PositionTopology& t) { return closed_target ? t.closed() : t.open_clean(); };
-  pc.closed = ok(topology_by_position(g.points, g.tris)) &&
-              ok(topology_by_position(g.points, g.tris, true, pc.centroid));
+  // Closed as an engine sees it: welded by position as the floats a glTF
+  // stores (re-centred at the centroid, as the writer does). `g` is welded by
+  // its doubles already, so when the floats merge no vertex the two welds
+  // agree and only the zero-area test differs.
+  PositionTopology f = topology_by_position(g.points, g.tris, true, pc.centroid);
+  std::vector<char> used(g.points.size(), 0);
+  size_t distinct = 0, flat = 0;
+  for (const auto& t : g.tris) {
+    for (uint32_t v : t) distinct += used[v] ? 0 : (used[v] = 1);
+    Vec3 n = cross(g.points[t[1]] - g.points[t[0]], g.points[t[2]] - g.points[t[0]]);
+    flat += n.x == 0 && n.y == 0 && n.z == 0;
+  }
+  pc.closed = (closed_target ? f.closed() : f.open_clean()) && f.vertices == distinct && flat == 0;
 }
 
 Work concat(const Work& a, const Work& b) {
@@ -370,6 +381,54 @@ CapMatch match_caps(const std::vector<Work>& ws) {
   }
   for (size_t i = 0; i < ws.size(); ++i) cm.other[i].assign(ws[i].geo.tris.size(), -1);
   if (ncap == 0) return cm;
+  // First the caps whose twin on the other side is the same triangle (same
+  // corner positions, reversed), as the one-pass split makes them: sorted by
+  // a hash of the corner positions, checked exactly.
+  {
+    struct Cap {
+      uint64_t hash;
+      int piece;
+      uint32_t tri;
+      bool operator<(const Cap& o) const { return std::tie(hash, piece, tri) < std::tie(o.hash, o.piece, o.tri); }
+    };
+    auto corners = [&](int i, uint32_t t) {
+      const GeoMesh& g = ws[i].geo;
+      std::array<Vec3, 3> c{g.points[g.tris[t][0]], g.points[g.tris[t][1]], g.points[g.tris[t][2]]};
+      std::sort(c.begin(), c.end(), [](Vec3 p, Vec3 q) { return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z); });
+      return c;
+    };
+    std::vector<Cap> caps;
+    caps.reserve(ncap);
+    PosHash ph;
+    for (size_t i = 0; i < ws.size(); ++i)
+      for (uint32_t t = 0; t < ws[i].geo.tris.size(); ++t) {
+        if (!ws[i].cap[t]) continue;
+        auto c = corners(static_cast<int>(i), t);
+        uint64_t h = ph(c[0]) * 0x9E3779B97F4A7C15ULL ^ ph(c[1]) * 0xC2B2AE3D27D4EB4FULL ^ ph(c[2]);
+        caps.push_back({h, static_cast<int>(i), t});
+      }
+    std::sort(caps.begin(), caps.end());
+    size_t unmatched = 0;
+    for (size_t a = 0; a < caps.size();) {
+      size_t b = a;
+      while (b < caps.size() && caps[b].hash == caps[a].hash) ++b;
+      for (size_t x = a; x < b; ++x)
+        for (size_t y = x + 1; y < b; ++y) {
+          const Cap &p = caps[x], &q = caps[y];
+          if (p.piece == q.piece || cm.other[p.piece][p.tri] >= 0 || cm.other[q.piece][q.tri] >= 0) continue;
+          if (corners(p.piece, p.tri) != corners(q.piece, q.tri)) continue;
+          const GeoMesh& g = ws[p.piece].geo;
+          double area = 0.5 * length(tri_normal_raw(g.points[g.tris[p.tri][0]], g.points[g.tris[p.tri][1]],
+                                                    g.points[g.tris[p.tri][2]]));
+          cm.other[p.piece][p.tri] = q.piece;
+          cm.other[q.piece][q.tri] = p.piece;
+          cm.area[{std::min(p.piece, q.piece), std::max(p.piece, q.piece)}] += area;
+        }
+      for (size_t x = a; x < b; ++x) unmatched += cm.other[caps[x].piece][caps[x].tri] < 0;
+      a = b;
+    }
+    if (unmatched == 0) return cm;
+  }
   double size = std::max(max_extent(all), 1e-300);
   double cell = size / std::max(1.0, std::cbrt(static_cast<double>(ncap)) * 2);
   auto cell_of = [&](double v, int a) { return static_cast<int64_t>(std::floor((v - all.lo[a]) / cell)); };
@@ -400,7 +459,7 @@ CapMatch match_caps(const std::vector<Work>& ws) {
   for (size_t i = 0; i < ws.size(); ++i) {
     const GeoMesh& g = ws[i].geo;
     for (uint32_t t = 0; t < g.tris.size(); ++t) {
-      if (!ws[i].cap[t]) continue;
+      if (!ws[i].cap[t] || cm.other[i][t] >= 0) continue;  // matched above
       Vec3 a = g.points[g.tris[t][0]], b = g.points[g.tris[t][1]], c = g.points[g.tris[t][2]];
       Vec3 cen = (a + b + c) / 3;
       Vec3 n = tri_normal_raw(a, b, c);
