@@ -228,6 +228,9 @@ SimplifyStats simplify_chains(CellsDoc& d, double tolerance) {
     Simplifier(d, tolerance, st).run();
     // Cells keep their rings; only their areas and centroids change.
     for (CellsLayer& L : d.layers) {
+      // A hand-written cells file may leave areas and centroids out.
+      L.area.resize(d.cells.size());
+      L.centroid.resize(d.cells.size());
       std::vector<std::vector<Vec2>> all;
       for (const Cell& cell : d.cells) {
         std::vector<std::vector<Vec2>> loops{ring_points(L, cell.outer)};
