@@ -84,7 +84,10 @@ double seg_distance(Vec2 p, Vec2 a, Vec2 b) {
   const double l2 = dot(ab, ab);
   double t = l2 > 0 ? dot(ap, ab) / l2 : 0;
   t = std::clamp(t, 0.0, 1.0);
-  return length(ap - ab * t);
+  const double dist = length(ap - ab * t);
+  // Overflowing coordinates (a broken file) give NaN: such a point is never
+  // within tolerance, so it stays and the file fails where it would have.
+  return std::isnan(dist) ? HUGE_VAL : dist;
 }
 
 class Simplifier {
