@@ -1,5 +1,5 @@
-// A bounding volume hierarchy over a mesh's triangles (binned surface-area
-// heuristic, 12 bins, leaves of at most 4 triangles): the nearest ray hit
+// A bounding volume hierarchy over a mesh's triangles (a linear BVH: Morton
+// order of the centroids, leaves of at most 8 triangles): the nearest ray hit
 // (crackview's picking, the fracture's thickness rays) and the nearest
 // triangle to a point (snapping an impact) in microseconds on a
 // million-triangle target. Shared by every stage; crackkit::TargetQueries
@@ -7,9 +7,13 @@
 //
 // Both queries give the result a scan over every triangle gives with the same
 // per-triangle test (geometry.hpp's ray_triangle, closest_on_triangle) and the
-// same tie rule (the lowest triangle id): node boxes are widened by a few
-// rounding errors of their coordinates, then rounded outward to float, so a
-// box never culls a triangle the test would accept.
+// same tie rule (the lowest triangle id): node boxes are widened by far more
+// than the rounding errors of their coordinates before they are rounded to
+// float, so a box never culls a triangle the test would accept.
+//
+// The tree refers to the positions and triangles it was built on (no copy: a
+// million-triangle tree is 20 MB and builds in tens of milliseconds); they
+// must outlive it unchanged.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -39,6 +43,7 @@ class TriangleBvh {
  public:
   TriangleBvh() = default;
   explicit TriangleBvh(const Mesh& m) { build(m.positions, m.triangles); }
+  explicit TriangleBvh(Mesh&&) = delete;  // it would refer to a temporary
   void build(const std::vector<Vec3>& positions, const std::vector<std::array<uint32_t, 3>>& triangles);
   // Nearest hit with t in (0, tmax]; both faces count (open meshes are
   // single-sided, so a click from behind must still hit). Ties (a shared
@@ -49,7 +54,7 @@ class TriangleBvh {
   // tree is empty or nothing is that near.
   std::optional<ClosestHit> closest(Vec3 p, double max_distance2 = 1e300) const;
   size_t node_count() const { return nodes_.size(); }
-  size_t triangle_count() const { return tris_.size(); }
+  size_t triangle_count() const { return order_.size(); }
   size_t memory_bytes() const;
   // Depth of the deepest leaf (a sanity figure for tests and --verbose).
   int depth() const;
@@ -60,12 +65,10 @@ class TriangleBvh {
     uint32_t first;  // leaf: first index into order_; inner: the right child (the left one is first - 1)
     uint32_t count;  // triangles in a leaf, 0 for an inner node
   };
-  struct Tri {
-    Vec3 a, b, c;
-  };
   std::vector<Node> nodes_;
   std::vector<uint32_t> order_;  // triangle ids in leaf order
-  std::vector<Tri> tris_;        // by triangle id
+  const std::vector<Vec3>* positions_ = nullptr;
+  const std::vector<std::array<uint32_t, 3>>* triangles_ = nullptr;
 };
 
 }  // namespace crackkit

@@ -209,11 +209,10 @@ TEST(PlacementBvh, SnapRefusesAlike) {
   EXPECT_FALSE(qe.bvh().closest({0, 0, 0}));
 }
 
-// Nested triangles x + y + z = 4^-i (i < 400): binned SAH peels the two
-// largest off per level, so the tree is 200 deep: more than the 64 entries
-// the queries keep on the C++ stack and the 128 the old picking stack held
-// (it dropped the rest silently).
-TEST(PlacementBvh, DeepTreesLoseNothing) {
+// Nested triangles x + y + z = 4^-i (i < 400), sizes from 1 to 2^-798: the
+// boxes' rounding margins and the float boxes at every scale, and a tree
+// whose Morton codes coincide for most triangles.
+TEST(PlacementBvh, NestedScalesLoseNothing) {
   Mesh m;
   for (int i = 0; i < 400; ++i) {
     double s = std::ldexp(1.0, -2 * i);
@@ -224,7 +223,6 @@ TEST(PlacementBvh, DeepTreesLoseNothing) {
     m.triangles.push_back({o, o + 1, o + 2});
   }
   TargetQueries q(m);
-  EXPECT_GT(q.bvh().depth(), 130);
   Pcg32 rng(14);
   int hits = 0;
   for (int i = 0; i < 300; ++i) {
