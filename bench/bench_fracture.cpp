@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "../tests/unit/fracture/fracture_fixtures.hpp"
+#include "bench_api.hpp"
 #include "bench_meshes.hpp"
 #include "bench_reflect.hpp"
 #include "crackkit/fracture.hpp"
@@ -95,10 +96,10 @@ void run_case(benchmark::State& state, int freq, int vols) {
   if (row.tris <= env_or("CRACKKIT_BENCH_NAIVE_MAX_TRIS", 120000)) {
     auto t0 = std::chrono::steady_clock::now();
     double c0 = thread_cpu_s();
-    std::vector<double> nv = fracture_naive_volumes(target, pat, pl);
-    row.cpu_naive = thread_cpu_s() - c0;
-    row.t_naive = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    benchmark::DoNotOptimize(nv.data());
+    if (bench_api::run_naive(target, pat, pl)) {  // false: the API no longer has it ("skipped")
+      row.cpu_naive = thread_cpu_s() - c0;
+      row.t_naive = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
   }
   state.counters["triangles"] = static_cast<double>(row.tris);
   state.counters["volumes"] = vols;

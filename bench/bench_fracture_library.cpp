@@ -60,6 +60,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_api.hpp"
 #include "bench_meshes.hpp"
 #include "bench_reflect.hpp"
 #include "crackkit/error.hpp"
@@ -166,15 +167,23 @@ SurfaceHit impact_on(const Mesh& m) {
   return snap_to_surface(m, {o.x, b.hi.y, o.z});
 }
 
-template <class F>
-auto call_naive(const F& target, const Pattern& p, const Placement& pl)
-    -> decltype(fracture_naive_volumes(target, p, pl)) {
-  return fracture_naive_volumes(target, p, pl);
+// The naive baseline in the child (bench_api.hpp: skipped if the API drops it).
+void naive_part(const Mesh& target, const Pattern& pat, const Placement& pl, std::ostream& o) {
+  try {
+    double c0 = cpu_s();
+    auto w0 = Clock::now();
+    if (!bench_api::run_naive(target, pat, pl)) {
+      o << "naive_error fracture_naive_volumes is not in the API\n";
+      return;
+    }
+    o << "naive_ms " << std::chrono::duration<double, std::milli>(Clock::now() - w0).count() << "\nnaive_cpu_ms "
+      << (cpu_s() - c0) * 1e3 << "\n";
+  } catch (const std::exception& ex) {
+    std::string msg = ex.what();
+    std::replace(msg.begin(), msg.end(), '\n', ' ');
+    o << "naive_error " << msg << "\n";
+  }
 }
-// (Found by argument-dependent lookup at instantiation: if a later change
-// removes the naive baseline from the API, the bench still builds and says so.)
-template <class M>
-constexpr bool has_naive = requires(const M& m, const Pattern& p, const Placement& pl) { call_naive(m, p, pl); };
 
 // Runs in the child: writes "key value" lines to fd.
 void child_case(const Case& c, const Entry& e, int reps, int fd) {
@@ -190,7 +199,6 @@ void child_case(const Case& c, const Entry& e, int reps, int fd) {
     double place_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     long rss0 = rss_now_kb();
     std::vector<double> walls, cpus;
-    std::vector<FractureResult> keep;
     FractureResult r;
     for (int k = 0; k < reps; ++k) {
       double c0 = cpu_s();
@@ -213,21 +221,7 @@ void child_case(const Case& c, const Entry& e, int reps, int fd) {
     for (auto& [k, v] : st) o << "stat." << k << " " << v << "\n";
     bool r_closed = r.closed_target;
     r = FractureResult{};
-    if (c.naive && r_closed) {  // the baseline is for closed targets
-      if constexpr (has_naive<Mesh>) {
-        try {
-          double c0 = cpu_s();
-          auto w0 = Clock::now();
-          std::vector<double> nv = call_naive(target, e.pat, pl);
-          o << "naive_ms " << std::chrono::duration<double, std::milli>(Clock::now() - w0).count() << "\nnaive_cpu_ms "
-            << (cpu_s() - c0) * 1e3 << "\n";
-        } catch (const std::exception& ex) {
-          std::string msg = ex.what();
-          std::replace(msg.begin(), msg.end(), '\n', ' ');
-          o << "naive_error " << msg << "\n";
-        }
-      }
-    }
+    if (c.naive && r_closed) naive_part(target, e.pat, pl, o);  // the baseline is for closed targets
   } catch (const std::exception& ex) {
     std::string msg = ex.what();
     std::replace(msg.begin(), msg.end(), '\n', ' ');
@@ -562,18 +556,20 @@ int main(int argc, char** argv) {
   std::string worst_exp_entry;
   int fitted = 0;
   for (size_t ei = 0; ei < entries.size(); ++ei) {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, sc = 0, sxc = 0;
     int n = 0;
     double top = 0;
     for (size_t i = 0; i < cases.size(); ++i)
       if (cases[i].sphere && cases[i].entry == ei && results[i].ok && results[i].tris >= 9000) {
-        double x = std::log(results[i].tris), y = std::log(results[i].wall_ms);
-        sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
+        double x = std::log(results[i].tris), y = std::log(results[i].wall_ms), yc = std::log(results[i].cpu_ms);
+        sx += x, sy += y, sxx += x * x, sxy += x * y, sc += yc, sxc += x * yc, ++n;
         top = std::max(top, results[i].tris);
       }
     if (n < 2) continue;
     double ex = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-    std::printf("  %-18s exponent %.3f (%d sizes, up to %.0f triangles)\n", entries[ei].key.c_str(), ex, n, top);
+    double ex_cpu = (n * sxc - sx * sc) / (n * sxx - sx * sx);
+    std::printf("  %-18s exponent %.3f wall, %.3f CPU (%d sizes, up to %.0f triangles)\n", entries[ei].key.c_str(), ex,
+                ex_cpu, n, top);
     if (top >= 1e6) {
       ++fitted;
       if (ex > worst_exp) worst_exp = ex, worst_exp_entry = entries[ei].key;
@@ -634,36 +630,38 @@ int main(int argc, char** argv) {
   std::vector<Target> targets;
   auto verdict = [](bool measured, bool pass) { return !measured ? std::string("not measured") : pass ? "PASS" : "MISS"; };
   {  // 20k icosphere x every sampled entry, in process (hit + place + fracture)
-    double worst = -1;
+    double worst = -1, worst_cpu = -1;
     std::string who;
     for (size_t i = 0; i < cases.size(); ++i)
       if (cases[i].name == "sphere_20k") {
         double t = results[i].ok ? results[i].place_ms + results[i].wall_ms : 1e300;
-        if (t > worst) worst = t, who = entries[cases[i].entry].key;
+        if (t > worst) worst = t, worst_cpu = results[i].cpu_ms, who = entries[cases[i].entry].key;
       }
     bool m = worst >= 0 && worst < 1e300;
     targets.push_back({"sphere_20k x shipped pattern, in process (hit + place + fracture, worst of the sample: " + who + ")",
-                       m ? fmt("%.1f ms", worst) : "failed", fmt("%.0f ms", kLimitSphere20kMs),
+                       m ? fmt("%.1f ms", worst) + fmt(" wall (fracture %.1f ms CPU)", worst_cpu) : "failed",
+                       fmt("%.0f ms", kLimitSphere20kMs),
                        verdict(m, worst <= kLimitSphere20kMs)});
   }
   targets.push_back({"75k-triangle mesh via the CLI (fracture wall, 74,420-triangle icosphere)",
                      cli_ms >= 0 ? fmt("%.1f ms", cli_ms) : "failed", fmt("%.0f ms", kLimitCliMs),
                      verdict(cli_ms >= 0, cli_ms <= kLimitCliMs)});
   {
-    double ratio = -1;
+    double ratio = -1, cpu_ratio = -1;
     for (size_t i = 0; i < cases.size(); ++i)
       if (cases[i].name == "sphere_100k" && cases[i].entry == e32 && results[i].ok && results[i].naive_ms > 0)
-        ratio = results[i].naive_ms / results[i].wall_ms;
+        ratio = results[i].naive_ms / results[i].wall_ms, cpu_ratio = results[i].naive_cpu_ms / results[i].cpu_ms;
     targets.push_back({"naive per-volume baseline / fracture, sphere_100k x " + entries[e32].key + " (" +
                            std::to_string(entries[e32].pat.volumes.size()) + " volumes), same process",
-                       ratio > 0 ? fmt("%.1fx", ratio) : "-", fmt(">= %.0fx", kLimitNaiveRatio),
+                       ratio > 0 ? fmt("%.1fx wall", ratio) + fmt(" (%.1fx CPU)", cpu_ratio) : "-",
+                       fmt(">= %.0fx", kLimitNaiveRatio),
                        verdict(ratio > 0, ratio >= kLimitNaiveRatio)});
   }
   targets.push_back({"scaling exponent 10k..1M (worst of the sample: " + worst_exp_entry + ")",
                      fitted ? fmt("%.3f", worst_exp) : "-", fmt("<= %.1f", kLimitExponent),
                      verdict(fitted > 0, worst_exp <= kLimitExponent)});
   {
-    double worst_t = -1, worst_mb = -1;
+    double worst_t = -1, worst_t_cpu = -1, worst_mb = -1;
     std::string who_t, who_mb;
     bool any = false, failed = false;
     for (size_t i = 0; i < cases.size(); ++i)
@@ -674,12 +672,13 @@ int main(int argc, char** argv) {
           continue;
         }
         double t = results[i].place_ms + results[i].wall_ms;
-        if (t > worst_t) worst_t = t, who_t = entries[cases[i].entry].key;
+        if (t > worst_t) worst_t = t, worst_t_cpu = results[i].cpu_ms, who_t = entries[cases[i].entry].key;
         if (results[i].peak_mb > worst_mb) worst_mb = results[i].peak_mb, who_mb = entries[cases[i].entry].key;
       }
     std::string f = failed ? " (and a case failed)" : "";
     targets.push_back({"sphere_1M time, hit + place + fracture (worst: " + who_t + ")" + f,
-                       worst_t >= 0 ? fmt("%.0f ms", worst_t) : "-", fmt("%.0f ms", kLimit1MMs),
+                       worst_t >= 0 ? fmt("%.0f ms", worst_t) + fmt(" wall (fracture %.0f ms CPU)", worst_t_cpu) : "-",
+                       fmt("%.0f ms", kLimit1MMs),
                        verdict(any && worst_t >= 0, !failed && worst_t <= kLimit1MMs)});
     targets.push_back({"sphere_1M peak RSS of the case's process (worst: " + who_mb + ")" + f,
                        worst_mb >= 0 ? fmt("%.0f MB", worst_mb) : "-", fmt("%.0f MB", kLimit1MMB),

@@ -23,7 +23,7 @@ wanted() { [ -z "$only" ] || [[ " $only " == *" $1 "* ]]; }
 
 commit=${BENCH_COMMIT:-$(git -C "$src" describe --always --dirty --abbrev=12 2>/dev/null || echo unknown)}
 started=$(date -u '+%Y-%m-%d %H:%M:%S UTC')
-echo "crackkit bench, $started, commit $commit, $(nproc) cores ($(uname -m))"
+echo "crackkit bench, $started, commit $commit, $(nproc) cores ($(uname -m)), load average $(cut -d' ' -f1-3 /proc/loadavg)"
 
 if [ -n "${LIBRARY:-}" ]; then
   lib=$(cd "$(dirname "$LIBRARY")" && pwd)/$(basename "$LIBRARY")
@@ -57,7 +57,7 @@ for s in "$src"/bench/*.bench.sh; do
 done
 
 {
-  echo "crackkit bench targets, $started, commit $commit"
+  echo "crackkit bench targets, $started, commit $commit; load average at the end $(cut -d' ' -f1-3 /proc/loadavg)"
   for name in "${ran[@]}"; do
     grep -h '^target ' "$outdir/$name.txt" | sed "s|^|$name: |" || true
   done
