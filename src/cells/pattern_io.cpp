@@ -156,6 +156,8 @@ Pattern read_pattern(const std::string& pattern_json) {
     p.grid_w = static_cast<int>(as_int(g[0], file, "grid[0]"));
     p.grid_h = static_cast<int>(as_int(g[1], file, "grid[1]"));
   }
+  if (j.contains("stats") && j["stats"].is_object() && j["stats"].contains("wall_triangles"))
+    p.wall_triangles = as_int(j["stats"]["wall_triangles"], file, "stats.wall_triangles");
   std::string obj_ref = need_string(j, "obj", file);
   p.obj = resolve_against(pattern_json, obj_ref);
 

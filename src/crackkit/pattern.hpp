@@ -36,6 +36,7 @@ struct Pattern {
   std::string texture_sha256;  // of the strength texture the pattern grew on
   int grid_w = 0, grid_h = 0;  // the grid it grew on (one pattern unit = grid_w - 1 node steps)
   std::string mode;            // crackenclose mode: clockwise, rect or extend
+  long long wall_triangles = -1;  // stats.wall_triangles (wall faces in the OBJ); -1 when not given
 };
 
 // Reads PATTERN.json and the OBJ it names; checks format/version and that

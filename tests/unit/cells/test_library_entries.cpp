@@ -188,6 +188,7 @@ TEST(LibraryEntries, ShippedLibraryIsLean) {
     EXPECT_LE(j["simplify"]["max_deviation"].get<double>(), j["simplify"]["tolerance"].get<double>()) << e.pattern;
     walls.push_back(w);
     Pattern p = read_pattern(e.pattern);
+    EXPECT_EQ(p.wall_triangles, w) << e.pattern;
     for (const PatternVolume& v : p.volumes) EXPECT_TRUE(is_closed_manifold(v.mesh)) << e.pattern << " volume " << v.id;
   }
   std::sort(walls.begin(), walls.end());
