@@ -12,6 +12,18 @@
 
 namespace crackkit {
 
+// How the triangles of an indexed mesh use its edges (vertex ids as given).
+struct EdgeUse {
+  size_t collapsed = 0;           // triangles with a corner twice
+  size_t extra_directed = 0;      // sum over directed edges of (uses - 1)
+  size_t boundary_edges = 0;      // undirected edges used once
+  size_t overused_edges = 0;      // used more than twice
+  size_t misoriented_edges = 0;   // a direction used more than once
+  size_t duplicate_triangles = 0; // the same three vertices twice
+};
+// Linear time: directed edges bucketed by their first vertex.
+EdgeUse edge_use(size_t vertex_count, const std::vector<std::array<uint32_t, 3>>& triangles);
+
 struct PositionTopology {
   size_t vertices = 0;            // distinct positions
   size_t boundary_edges = 0;      // undirected edges used once

@@ -63,22 +63,13 @@ GeoMesh weld(const Mesh& m) {
 // open-but-oriented, or broken (an edge used twice the same way or by > 2 faces).
 enum class Topo { Closed, Open, NonManifold };
 Topo topology(const GeoMesh& g, size_t* bad_edges = nullptr) {
-  std::unordered_map<EdgeKey, int> directed;
-  directed.reserve(g.tris.size() * 3);
-  size_t bad = 0, degenerate = 0;
-  for (const auto& t : g.tris) {
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) ++degenerate;
-    for (int k = 0; k < 3; ++k)
-      if (++directed[edge_key(t[k], t[(k + 1) % 3])] > 1) ++bad;
-  }
-  bool open = false;
-  for (const auto& [e, n] : directed) {
-    auto it = directed.find(edge_key(static_cast<uint32_t>(e & 0xffffffffu), static_cast<uint32_t>(e >> 32)));
-    if (it == directed.end()) open = true;
-  }
-  if (bad_edges) *bad_edges = bad + degenerate;
-  if (bad || degenerate) return Topo::NonManifold;
-  return open ? Topo::Open : Topo::Closed;
+  size_t n = 0;
+  for (const auto& t : g.tris) n = std::max({n, size_t{t[0]} + 1, size_t{t[1]} + 1, size_t{t[2]} + 1});
+  EdgeUse e = edge_use(n, g.tris);
+  size_t bad = e.extra_directed + e.collapsed;
+  if (bad_edges) *bad_edges = bad;
+  if (bad) return Topo::NonManifold;
+  return e.boundary_edges ? Topo::Open : Topo::Closed;
 }
 
 double geo_volume(const GeoMesh& g) {

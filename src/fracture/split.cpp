@@ -37,7 +37,6 @@
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-#include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
 #include <chrono>
@@ -154,6 +153,78 @@ class Retriangulator {
     std::array<uint32_t, 3> pid;  // oriented with the triangle's own normal
     int label;
   };
+
+  // The common cut: one segment from edge to edge splits the triangle into a
+  // triangle and a quad, whose diagonal is chosen as a Delaunay triangulation
+  // would (and only among diagonals that leave both halves turning the right
+  // way after rounding). Returns false, writing nothing, when the segment is
+  // not of that kind or no diagonal is valid: run() then triangulates.
+  bool run_one_segment(const std::array<uint32_t, 3>& corners, const std::array<std::vector<uint32_t>, 3>& on_edge,
+                       const std::vector<uint32_t>& inner, const std::vector<std::array<int, 4>>& segs,
+                       std::vector<Face>& faces, std::array<int, 3>& corner_label) {
+    if (segs.size() != 1 || !inner.empty()) return false;
+    // The boundary, counter-clockwise about the normal: c0, (e0), c1, (e1), c2, (e2).
+    std::array<uint32_t, 5> ring;
+    std::array<int, 5> corner_at;  // ring slot -> corner index, or -1
+    int n = 0;
+    for (int e = 0; e < 3; ++e) {
+      corner_at[n] = e;
+      ring[n++] = corners[e];
+      if (on_edge[e].size() > 1) return false;
+      for (uint32_t p : on_edge[e]) corner_at[n] = -1, ring[n++] = p;
+    }
+    if (n != 5) return false;
+    const uint32_t S = static_cast<uint32_t>(segs[0][0]), E = static_cast<uint32_t>(segs[0][1]);
+    int is = -1, ie = -1;
+    for (int i = 0; i < 5; ++i) is = ring[i] == S ? i : is, ie = ring[i] == E ? i : ie;
+    if (is < 0 || ie < 0) return false;
+    const Vec3 a = pts_[corners[0]], b = pts_[corners[1]], c = pts_[corners[2]];
+    Vec3 nrm = cross(b - a, c - a);
+    int k = 0;
+    for (int i = 1; i < 3; ++i)
+      if (std::abs(nrm[i]) > std::abs(nrm[k])) k = i;
+    const int u = (k + 1) % 3, v = (k + 2) % 3;
+    const CGAL::Orientation ccw = nrm[k] < 0 ? CGAL::RIGHT_TURN : CGAL::LEFT_TURN;
+    auto p2 = [&](uint32_t pid) { return P2(pts_[pid][u], pts_[pid][v]); };
+    auto turns = [&](uint32_t x, uint32_t y, uint32_t z) { return CGAL::orientation(p2(x), p2(y), p2(z)) == ccw; };
+    // Left of S -> E: the ring from E round to S; right: from S round to E.
+    size_t first = faces.size();
+    auto polygon = [&](int from, int to, int label) {
+      std::array<uint32_t, 4> q;
+      int m = 0;
+      for (int i = from;; i = (i + 1) % 5) {
+        q[m++] = ring[i];
+        if (corner_at[i] >= 0) corner_label[corner_at[i]] = label;
+        if (i == to) break;
+      }
+      if (m == 3) {
+        if (!turns(q[0], q[1], q[2])) return false;
+        faces.push_back({{q[0], q[1], q[2]}, label});
+        return true;
+      }
+      bool d02 = turns(q[0], q[1], q[2]) && turns(q[0], q[2], q[3]);
+      bool d13 = turns(q[1], q[2], q[3]) && turns(q[1], q[3], q[0]);
+      if (d02 && d13) {  // both valid: the Delaunay one
+        CGAL::Oriented_side in = CGAL::side_of_oriented_circle(p2(q[0]), p2(q[1]), p2(q[2]), p2(q[3]));
+        d02 = ccw == CGAL::LEFT_TURN ? in != CGAL::ON_POSITIVE_SIDE : in != CGAL::ON_NEGATIVE_SIDE;
+      }
+      if (d02) {
+        faces.push_back({{q[0], q[1], q[2]}, label});
+        faces.push_back({{q[0], q[2], q[3]}, label});
+      } else if (d13) {
+        faces.push_back({{q[1], q[2], q[3]}, label});
+        faces.push_back({{q[1], q[3], q[0]}, label});
+      } else {
+        return false;
+      }
+      return true;
+    };
+    if (!polygon(ie, is, segs[0][2]) || !polygon(is, ie, segs[0][3])) {
+      faces.resize(first);
+      return false;
+    }
+    return true;
+  }
   // corners: the triangle's three pids; on_edge[k]: pids on edge k (corner k
   // -> k+1) in order from corner k; inner: pids inside; segs: (start, end,
   // left label, right label) as seen from the triangle's outside (its normal).
@@ -389,36 +460,76 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   const int rest = walls.cell_count;
   auto cell_label = [&](int c) { return c < 0 ? rest : c; };
 
-  // 1. Pairs of target and wall triangles whose (closed, exact) boxes meet.
+  // 1. Pairs of target and wall triangles whose (closed, exact) boxes meet,
+  // through a uniform grid over the walls' box: each wall listed in the cells
+  // its box covers, each target triangle looks in the cells its box covers.
   auto t0 = Clock::now();
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, uint32_t>;
-  auto tri_box = [](const GeoMesh& g, uint32_t t) {
+  struct Box {
     double lo[3], hi[3];
+  };
+  auto tri_box = [](const GeoMesh& g, uint32_t t) {
+    Box b;
     const auto& tr = g.tris[t];
     for (int k = 0; k < 3; ++k) {
       double x = g.points[tr[0]][k], y = g.points[tr[1]][k], z = g.points[tr[2]][k];
-      lo[k] = std::min({x, y, z});
-      hi[k] = std::max({x, y, z});
+      b.lo[k] = std::min({x, y, z});
+      b.hi[k] = std::max({x, y, z});
     }
-    return Box(lo, hi, t);
+    return b;
   };
-  std::vector<Box> wboxes, tboxes;
-  wboxes.reserve(W.tris.size());
+  auto meet = [](const Box& a, const Box& b) {
+    for (int k = 0; k < 3; ++k)
+      if (a.hi[k] < b.lo[k] || b.hi[k] < a.lo[k]) return false;
+    return true;
+  };
+  std::vector<Box> wbox(W.tris.size());
   double wlo[3] = {1e300, 1e300, 1e300}, whi[3] = {-1e300, -1e300, -1e300};
   for (uint32_t w = 0; w < W.tris.size(); ++w) {
-    wboxes.push_back(tri_box(W, w));
-    for (int k = 0; k < 3; ++k) wlo[k] = std::min(wlo[k], wboxes.back().min_coord(k)), whi[k] = std::max(whi[k], wboxes.back().max_coord(k));
+    wbox[w] = tri_box(W, w);
+    for (int k = 0; k < 3; ++k) wlo[k] = std::min(wlo[k], wbox[w].lo[k]), whi[k] = std::max(whi[k], wbox[w].hi[k]);
   }
+  // About 8 cells per wall triangle, shaped like the walls' box.
+  double ext[3], vol = 1;
+  for (int k = 0; k < 3; ++k) ext[k] = std::max(whi[k] - wlo[k], 1e-300), vol *= ext[k];
+  double cell = std::cbrt(vol / std::max<double>(8.0 * W.tris.size(), 1.0));
+  int64_t n[3];
+  for (int k = 0; k < 3; ++k) n[k] = std::clamp<int64_t>(static_cast<int64_t>(ext[k] / std::max(cell, 1e-300)), 1, 256);
+  auto cell_of = [&](double x, int k) {
+    return std::clamp<int64_t>(static_cast<int64_t>((x - wlo[k]) / ext[k] * static_cast<double>(n[k])), 0, n[k] - 1);
+  };
+  std::vector<uint32_t> cstart(static_cast<size_t>(n[0] * n[1] * n[2]) + 1, 0), clist;
+  auto for_cells = [&](const Box& b, auto&& f) {
+    int64_t lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) lo[k] = cell_of(b.lo[k], k), hi[k] = cell_of(b.hi[k], k);
+    for (int64_t z = lo[2]; z <= hi[2]; ++z)
+      for (int64_t y = lo[1]; y <= hi[1]; ++y)
+        for (int64_t x = lo[0]; x <= hi[0]; ++x) f(static_cast<size_t>((z * n[1] + y) * n[0] + x));
+  };
+  for (uint32_t w = 0; w < W.tris.size(); ++w) for_cells(wbox[w], [&](size_t c) { ++cstart[c + 1]; });
+  for (size_t c = 0; c + 1 < cstart.size(); ++c) cstart[c + 1] += cstart[c];
+  clist.resize(cstart.back());
+  {
+    std::vector<uint32_t> fill(cstart.begin(), cstart.end() - 1);
+    for (uint32_t w = 0; w < W.tris.size(); ++w) for_cells(wbox[w], [&](size_t c) { clist[fill[c]++] = w; });
+  }
+  const Box all{{wlo[0], wlo[1], wlo[2]}, {whi[0], whi[1], whi[2]}};
+  std::vector<std::pair<uint32_t, uint32_t>> pairs;
+  std::vector<uint32_t> stamp(W.tris.size(), UINT32_MAX), mine;
   for (uint32_t t = 0; t < target.tris.size(); ++t) {
     Box b = tri_box(target, t);
-    bool meets = true;
-    for (int k = 0; k < 3; ++k) meets = meets && b.max_coord(k) >= wlo[k] && b.min_coord(k) <= whi[k];
-    if (meets) tboxes.push_back(b);
+    if (!meet(b, all)) continue;
+    mine.clear();
+    for_cells(b, [&](size_t c) {
+      for (uint32_t i = cstart[c]; i < cstart[c + 1]; ++i) {
+        uint32_t w = clist[i];
+        if (stamp[w] == t) continue;
+        stamp[w] = t;
+        if (meet(b, wbox[w])) mine.push_back(w);
+      }
+    });
+    std::sort(mine.begin(), mine.end());  // pairs by (t, w): deterministic
+    for (uint32_t w : mine) pairs.emplace_back(t, w);
   }
-  std::vector<std::pair<uint32_t, uint32_t>> pairs;
-  CGAL::box_intersection_d(tboxes.begin(), tboxes.end(), wboxes.begin(), wboxes.end(),
-                           [&](const Box& tb, const Box& wb) { pairs.emplace_back(tb.info(), wb.info()); });
-  std::sort(pairs.begin(), pairs.end());  // deterministic, whatever the box algorithm's order
   C.pairs = pairs.size();
   T.select += secs(t0);
 
@@ -555,7 +666,8 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     for (int e = 0; e < 3; ++e) sort_edge(on_edge[e], tt[e] > tt[(e + 1) % 3]);
     cut.push_back(t);
     face_begin.push_back(static_cast<uint32_t>(faces.size()));
-    retri.run(tt, on_edge, inner, sides, faces, corner_label);
+    if (!retri.run_one_segment(tt, on_edge, inner, sides, faces, corner_label))
+      retri.run(tt, on_edge, inner, sides, faces, corner_label);
     for (int k = 0; k < 3; ++k) set_corner(vlabel, tt[k], corner_label[k]);
     touched[t] = 1;
     i = j;
