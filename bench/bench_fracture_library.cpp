@@ -235,6 +235,12 @@ void child_case(const Case& c, const Entry& e, int reps, int fd) {
   }
 }
 
+std::string fmt(const char* f, double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, x);
+  return b;
+}
+
 Result run_forked(const Case& c, const Entry& e, int reps, double timeout_s) {
   Result res;
   int p[2];
@@ -298,7 +304,7 @@ Result run_forked(const Case& c, const Entry& e, int reps, double timeout_s) {
     else if (k == "naive_cpu_ms") res.naive_cpu_ms = x;
     else if (k == "naive_error") res.naive_error = v;
   }
-  if (timed_out) res.ok = false, res.error = "timed out after " + std::to_string(static_cast<int>(timeout_s)) + " s";
+  if (timed_out) res.ok = false, res.error = "timed out after " + fmt("%g", timeout_s) + " s (CRACKKIT_BENCH_CASE_TIMEOUT_S)";
   else if (WIFSIGNALED(status)) res.ok = false, res.error = std::string("crashed: ") + strsignal(WTERMSIG(status));
   else if (!res.ok && res.error.empty()) res.error = "no result";
   return res;
@@ -344,11 +350,6 @@ double run_tool(const std::vector<std::string>& args, long* peak_kb, std::string
   return ms;
 }
 
-std::string fmt(const char* f, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
 
 struct Target {
   std::string name, measured, limit;
@@ -410,13 +411,18 @@ int main(int argc, char** argv) {
         found = i;
     }
     if (!found) {
-      std::printf("entry %s: not in %s\n", key.c_str(), lib_path.c_str());
-      return 1;
+      std::printf("entry %s: not in %s, left out\n", key.c_str(), lib_path.c_str());
+      continue;
     }
     Entry e;
     e.key = key;
     e.index = *found;
-    e.pat = read_pattern(lib.entries[*found].pattern);
+    try {
+      e.pat = read_pattern(lib.entries[*found].pattern);
+    } catch (const std::exception& ex) {
+      std::printf("entry %s: %s, left out\n", key.c_str(), ex.what());
+      continue;
+    }
     for (const PatternVolume& v : e.pat.volumes) e.triangles += v.mesh.triangles.size();
     try {
       Json j = parse_json(read_file(lib.entries[*found].pattern), lib.entries[*found].pattern);
@@ -425,6 +431,10 @@ int main(int argc, char** argv) {
     } catch (const std::exception&) {
     }
     entries.push_back(std::move(e));
+  }
+  if (entries.empty()) {
+    std::printf("bench_fracture_library: no sampled entry in %s\n", lib_path.c_str());
+    return 1;
   }
   // The entry the naive target uses: the one with the number of volumes nearest 32.
   size_t e32 = 0;
@@ -578,8 +588,8 @@ int main(int argc, char** argv) {
 
   // ---- the CLI: fracture on a 74,420-triangle icosphere
   double cli_ms = -1;
-  std::string cli_note;
-  if (env_num("CRACKKIT_BENCH_CLI", 1) != 0) {
+  const bool cli_ran = env_num("CRACKKIT_BENCH_CLI", 1) != 0;
+  if (cli_ran) {
     fs::create_directories(outdir + "/cli");
     std::string obj = outdir + "/cli/sphere_74k.obj";
     if (!fs::exists(obj)) {
@@ -617,7 +627,6 @@ int main(int argc, char** argv) {
                 fracture_tool.c_str(), tex.c_str(), mat.c_str());
     if (ms.empty()) {
       std::printf("  FAILED: %s\n", err.c_str());
-      cli_note = err;
     } else {
       cli_ms = median(ms);
       std::printf("  wall %.1f ms (median of %zu runs: read, place, fracture, write GLB + manifest), peak RSS %.1f MB, "
@@ -628,61 +637,101 @@ int main(int argc, char** argv) {
 
   // ---- targets
   std::vector<Target> targets;
-  auto verdict = [](bool measured, bool pass) { return !measured ? std::string("not measured") : pass ? "PASS" : "MISS"; };
-  {  // 20k icosphere x every sampled entry, in process (hit + place + fracture)
-    double worst = -1, worst_cpu = -1;
-    std::string who;
-    for (size_t i = 0; i < cases.size(); ++i)
-      if (cases[i].name == "sphere_20k") {
-        double t = results[i].ok ? results[i].place_ms + results[i].wall_ms : 1e300;
-        if (t > worst) worst = t, worst_cpu = results[i].cpu_ms, who = entries[cases[i].entry].key;
-      }
-    bool m = worst >= 0 && worst < 1e300;
-    targets.push_back({"sphere_20k x shipped pattern, in process (hit + place + fracture, worst of the sample: " + who + ")",
-                       m ? fmt("%.1f ms", worst) + fmt(" wall (fracture %.1f ms CPU)", worst_cpu) : "failed",
-                       fmt("%.0f ms", kLimitSphere20kMs),
-                       verdict(m, worst <= kLimitSphere20kMs)});
-  }
-  targets.push_back({"75k-triangle mesh via the CLI (fracture wall, 74,420-triangle icosphere)",
-                     cli_ms >= 0 ? fmt("%.1f ms", cli_ms) : "failed", fmt("%.0f ms", kLimitCliMs),
-                     verdict(cli_ms >= 0, cli_ms <= kLimitCliMs)});
-  {
-    double ratio = -1, cpu_ratio = -1;
-    for (size_t i = 0; i < cases.size(); ++i)
-      if (cases[i].name == "sphere_100k" && cases[i].entry == e32 && results[i].ok && results[i].naive_ms > 0)
-        ratio = results[i].naive_ms / results[i].wall_ms, cpu_ratio = results[i].naive_cpu_ms / results[i].cpu_ms;
-    targets.push_back({"naive per-volume baseline / fracture, sphere_100k x " + entries[e32].key + " (" +
-                           std::to_string(entries[e32].pat.volumes.size()) + " volumes), same process",
-                       ratio > 0 ? fmt("%.1fx wall", ratio) + fmt(" (%.1fx CPU)", cpu_ratio) : "-",
-                       fmt(">= %.0fx", kLimitNaiveRatio),
-                       verdict(ratio > 0, ratio >= kLimitNaiveRatio)});
-  }
-  targets.push_back({"scaling exponent 10k..1M (worst of the sample: " + worst_exp_entry + ")",
-                     fitted ? fmt("%.3f", worst_exp) : "-", fmt("<= %.1f", kLimitExponent),
-                     verdict(fitted > 0, worst_exp <= kLimitExponent)});
-  {
-    double worst_t = -1, worst_t_cpu = -1, worst_mb = -1;
-    std::string who_t, who_mb;
+  // The worst sampled entry on one kind of case: value(result) over the cases named `name`.
+  struct Worst {
     bool any = false, failed = false;
+    double v = -1, cpu = -1;
+    std::string who;
+  };
+  auto worst_over = [&](const std::string& name, auto value) {
+    Worst w;
     for (size_t i = 0; i < cases.size(); ++i)
-      if (cases[i].name == "sphere_1M") {
-        any = true;
+      if (cases[i].name == name) {
+        w.any = true;
         if (!results[i].ok) {
-          failed = true;
+          w.failed = true;
           continue;
         }
-        double t = results[i].place_ms + results[i].wall_ms;
-        if (t > worst_t) worst_t = t, worst_t_cpu = results[i].cpu_ms, who_t = entries[cases[i].entry].key;
-        if (results[i].peak_mb > worst_mb) worst_mb = results[i].peak_mb, who_mb = entries[cases[i].entry].key;
+        double x = value(results[i]);
+        if (x > w.v) w.v = x, w.cpu = results[i].cpu_ms, w.who = entries[cases[i].entry].key;
       }
-    std::string f = failed ? " (and a case failed)" : "";
-    targets.push_back({"sphere_1M time, hit + place + fracture (worst: " + who_t + ")" + f,
-                       worst_t >= 0 ? fmt("%.0f ms", worst_t) + fmt(" wall (fracture %.0f ms CPU)", worst_t_cpu) : "-",
-                       fmt("%.0f ms", kLimit1MMs),
-                       verdict(any && worst_t >= 0, !failed && worst_t <= kLimit1MMs)});
-    targets.push_back({"sphere_1M peak RSS of the case's process (worst: " + who_mb + ")" + f,
-                       worst_mb >= 0 ? fmt("%.0f MB", worst_mb) : "-", fmt("%.0f MB", kLimit1MMB),
-                       verdict(any && worst_mb >= 0, !failed && worst_mb <= kLimit1MMB)});
+    return w;
+  };
+  // "not measured" when no case ran, MISS when one failed.
+  auto verdict_of = [](const Worst& w, bool pass) {
+    return !w.any ? std::string("not measured") : (w.failed || w.v < 0) ? "MISS" : pass ? "PASS" : "MISS";
+  };
+  auto measured_of = [](const Worst& w, const std::string& text) {
+    return w.failed ? "a case failed" + (w.v >= 0 ? "; the others: " + text : std::string()) : w.v >= 0 ? text : "-";
+  };
+  auto worst_label = [](const Worst& w) { return w.who.empty() ? std::string() : " (worst of the sample: " + w.who + ")"; };
+  {
+    Worst w = worst_over("sphere_20k", [](const Result& r) { return r.place_ms + r.wall_ms; });
+    targets.push_back({"sphere_20k x shipped pattern, in process, hit + place + fracture" + worst_label(w),
+                       measured_of(w, fmt("%.1f ms wall", w.v) + fmt(" (fracture %.1f ms CPU)", w.cpu)),
+                       fmt("%.0f ms", kLimitSphere20kMs), verdict_of(w, w.v <= kLimitSphere20kMs)});
+  }
+  {
+    Worst w;
+    w.any = cli_ran, w.failed = cli_ran && cli_ms < 0, w.v = cli_ms;
+    targets.push_back({"75k-triangle mesh via the CLI (fracture wall, 74,420-triangle icosphere)",
+                       measured_of(w, fmt("%.1f ms", cli_ms)), fmt("%.0f ms", kLimitCliMs), verdict_of(w, cli_ms <= kLimitCliMs)});
+  }
+  {
+    Worst w;
+    double cpu_ratio = -1;
+    for (size_t i = 0; i < cases.size(); ++i)
+      if (cases[i].name == "sphere_100k" && cases[i].entry == e32 && cases[i].naive) {
+        w.any = true;
+        if (!results[i].ok || results[i].naive_ms <= 0) {
+          w.failed = true;
+          continue;
+        }
+        w.v = results[i].naive_ms / results[i].wall_ms, cpu_ratio = results[i].naive_cpu_ms / results[i].cpu_ms;
+      }
+    targets.push_back({"naive per-volume baseline / fracture, sphere_100k x " + entries[e32].key + " (" +
+                           std::to_string(entries[e32].pat.volumes.size()) + " volumes), same process",
+                       measured_of(w, fmt("%.1fx wall", w.v) + fmt(" (%.1fx CPU)", cpu_ratio)),
+                       fmt(">= %.0fx", kLimitNaiveRatio), verdict_of(w, w.v >= kLimitNaiveRatio)});
+  }
+  {
+    Worst w;
+    w.any = fitted > 0, w.v = worst_exp, w.who = worst_exp_entry;
+    targets.push_back({"scaling exponent of wall time 10k..1M" + worst_label(w), measured_of(w, fmt("%.3f", worst_exp)),
+                       fmt("<= %.1f", kLimitExponent), verdict_of(w, worst_exp <= kLimitExponent)});
+  }
+  {
+    Worst t = worst_over("sphere_1M", [](const Result& r) { return r.place_ms + r.wall_ms; });
+    Worst m = worst_over("sphere_1M", [](const Result& r) { return r.peak_mb; });
+    targets.push_back({"sphere_1M time, hit + place + fracture" + worst_label(t),
+                       measured_of(t, fmt("%.0f ms wall", t.v) + fmt(" (fracture %.0f ms CPU)", t.cpu)),
+                       fmt("%.0f ms", kLimit1MMs), verdict_of(t, t.v <= kLimit1MMs)});
+    targets.push_back({"sphere_1M peak RSS of the case's process" + worst_label(m), measured_of(m, fmt("%.0f MB", m.v)),
+                       fmt("%.0f MB", kLimit1MMB), verdict_of(m, m.v <= kLimit1MMB)});
+  }
+  {  // Part 1's figures, for the record: wall triangles over the whole library, plate pieces' triangles.
+    long most = -1;
+    std::string who;
+    size_t known = 0;
+    for (const LibraryEntry& le : lib.entries) {
+      try {
+        Json j = parse_json(read_file(le.pattern), le.pattern);
+        if (j.contains("stats") && j["stats"].contains("wall_triangles")) {
+          ++known;
+          long w = j["stats"]["wall_triangles"].get<long>();
+          if (w > most) most = w, who = fs::path(le.pattern).parent_path().lexically_relative(fs::path(lib_path).parent_path()).generic_string();
+        }
+      } catch (const std::exception&) {
+      }
+    }
+    Worst w;
+    w.any = true, w.failed = known < lib.entries.size(), w.v = static_cast<double>(most);
+    targets.push_back({"[part 1] wall triangles of every shipped pattern (PATTERN.json stats.wall_triangles of " +
+                           std::to_string(known) + " of " + std::to_string(lib.entries.size()) + " entries; most: " + who + ")",
+                       most >= 0 ? std::to_string(most) : "-", "<= 1500", verdict_of(w, most <= 1500)});
+    Worst p = worst_over("plate", [](const Result& r) { return r.out_tris / std::max(r.tris, 1.0); });
+    targets.push_back({"[part 1] plate pieces' triangles / the plate's" + worst_label(p), measured_of(p, fmt("%.2fx", p.v)),
+                       "<= 3x", verdict_of(p, p.v <= 3)});
   }
   std::printf("\n");
   for (const Target& t : targets)
