@@ -8,8 +8,8 @@
 #     fracture part (crack_to_first_frame_ms ... (fracture ...)), with the
 #     library of `make bench` / `make lib` ($LIBRARY, which bench/run.sh sets;
 #     default out/lib/library.json), else the hand-made grid pattern of the
-#     crackview tests. Targets (issue 11): fracture <= 8 ms, crack to first
-#     frame <= 33 ms.
+#     crackview tests; PLATE_RUNS (3) fresh runs, medians for the targets
+#     (issue 11): fracture <= 8 ms, crack to first frame <= 33 ms.
 # Figures go to stdout and $OUTDIR/crackview.txt (bench/run.sh tees them),
 # with one "target ...: measured X, limit Y: PASS/MISS" line per target; a miss
 # is reported, not an exit status.
@@ -51,11 +51,20 @@ plate=$src/data/meshes/plate.obj
 lib=${LIBRARY:-$src/out/lib/library.json}
 [ -f "$lib" ] || lib=$work/grid6/library.json
 echo "plate library: ${lib#$src/}"
+# The plate's Crack, PLATE_RUNS times (each its own crackview: the first crack
+# of a fresh process, as a user meets it); the targets take the medians.
+PLATE_RUNS=${PLATE_RUNS:-3}
 plate_ok=0
-run_bench plate "$plate" --library "$lib" --impact 0.2,0.1,0.1 --crack --hide-pattern --samples 0 || plate_ok=1
+: >"$work/plate_all.txt"
+for k in $(seq 1 "$PLATE_RUNS"); do
+  run_bench plate "$plate" --library "$lib" --impact 0.2,0.1,0.1 --crack --hide-pattern --samples 0 || plate_ok=1
+  grep '^crack_to_first_frame_ms' "$work/plate.txt" >>"$work/plate_all.txt" || true
+done
+median() { sort -g | awk '{ v[NR] = $1 } END { if (NR) printf "%.3f\n", (NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2) }'; }
 # "crack_to_first_frame_ms 530.1 (fracture 505.2, pieces to GPU + bodies ..., first frame ...)"
-c2f=$(sed -n 's/^crack_to_first_frame_ms \([0-9.]*\) .*/\1/p' "$work/plate.txt" 2>/dev/null | head -1)
-frac=$(sed -n 's/^crack_to_first_frame_ms .*(fracture \([0-9.]*\),.*/\1/p' "$work/plate.txt" 2>/dev/null | head -1)
+c2f=$(sed -n 's/^crack_to_first_frame_ms \([0-9.]*\) .*/\1/p' "$work/plate_all.txt" | median)
+frac=$(sed -n 's/^crack_to_first_frame_ms .*(fracture \([0-9.]*\),.*/\1/p' "$work/plate_all.txt" | median)
+echo "plate crack_to_first_frame_ms median of $PLATE_RUNS runs: ${c2f:--} (fracture ${frac:--})"
 ratio=$(sed -n 's/^animated_over_static \([0-9.]*\).*/\1/p' "$work/slab1M.txt" 2>/dev/null | head -1)
 echo
 target "crackview plate: fracture in process (crackview's Crack)" "$frac" 8 " ms"
