@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -118,4 +119,41 @@ TEST(ViewScene, FillSimulationAndSpin) {
   EXPECT_NEAR(length(w), 1.0 / sim.body(0).radius * 0.5, 1e-12);
   EXPECT_FALSE(piece_spin({1, 0, 0}, 1.0, 7, 1) == piece_spin({1, 0, 0}, 1.0, 7, 0));
   EXPECT_NEAR(ground_height(o.bounds(), 0.25), -0.25, 1e-12);  // 0.25 x the 1.0 width below y = 0
+}
+
+// The session's queries are built once on its own mesh and are the tree it
+// picks with; snapping through them equals the scan of every triangle, bit
+// for bit, and so does the placement's thickness ray.
+TEST(ViewScene, CrackSessionQueriesEqualTheScans) {
+  SceneObject o = demo_slab(12);
+  CrackSession s(o);
+  EXPECT_EQ(&s.queries().mesh(), &s.mesh());
+  EXPECT_EQ(&s.queries().bvh(), &s.bvh());
+  EXPECT_EQ(s.bvh().triangle_count(), s.mesh().triangles.size());
+  Pattern pat;
+  pat.depth = 1;
+  PatternVolume v;
+  v.mesh.positions = {{-0.5, -0.5, 0}, {0.5, -0.5, 0}, {0, 0.5, 0}, {0, 0, -1}};
+  v.mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+  pat.volumes.push_back(v);
+  auto bits = [](double d) {
+    uint64_t u;
+    std::memcpy(&u, &d, 8);
+    return u;
+  };
+  for (Vec3 p : {Vec3{0.1, 0.07, 0.05}, Vec3{0.0, 0.05, 0.0}, Vec3{0.37, -0.01, 0.21}, Vec3{-0.49, 0.03, 0.3}}) {
+    SurfaceHit a = s.snap(p);
+    Bounds b = bounds(s.mesh());
+    SurfaceHit c = snap_to_surface(s.mesh(), p, 0.1 * length(b.hi - b.lo));
+    EXPECT_EQ(a.triangle, c.triangle);
+    EXPECT_EQ(bits(a.point.x), bits(c.point.x));
+    EXPECT_EQ(bits(a.point.y), bits(c.point.y));
+    EXPECT_EQ(bits(a.point.z), bits(c.point.z));
+    EXPECT_EQ(bits(a.distance), bits(c.distance));
+    FractureOptions opt;
+    Placement pq = place_pattern(s.queries(), pat, a, std::nullopt, opt);
+    Placement pm = place_pattern(s.mesh(), pat, c, std::nullopt, opt);
+    EXPECT_EQ(bits(pq.scale_z), bits(pm.scale_z));
+    EXPECT_EQ(bits(pq.scale_xy), bits(pm.scale_xy));
+  }
 }
