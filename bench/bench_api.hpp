@@ -25,4 +25,16 @@ template <class M, class P, class L>
 bool run_naive(const M& target, const P& pattern, const L& placement) {
   return detail::naive(target, pattern, placement, 0);
 }
+// Asks fracture() for its reference split (FractureOptions::Split::Corefine,
+// the per-volume corefinement the one-pass split replaced) where the options
+// have one; false otherwise (opt unchanged).
+template <class O>
+bool use_reference_split(O& opt) {
+  if constexpr (requires { opt.split = O::Split::Corefine; }) {
+    opt.split = O::Split::Corefine;
+    return true;
+  } else {
+    return false;
+  }
+}
 }  // namespace bench_api

@@ -31,6 +31,9 @@
 //   CRACKKIT_BENCH_NAIVE     all (default): the naive baseline on every closed target up to
 //                            CRACKKIT_BENCH_NAIVE_MAX_TRIS; target: only the 100k x 32-volume case; 0: none
 //   CRACKKIT_BENCH_NAIVE_MAX_TRIS (default 120000)
+//   CRACKKIT_BENCH_REFERENCE target (default): also time fracture()'s reference split
+//                            (FractureOptions::Split::Corefine, where it exists) on the 20k and
+//                            100k icospheres; all: on every case; 0: never
 //   CRACKKIT_BENCH_REPS      repetitions of fracture() on targets up to 120k triangles (default 3;
 //                            larger targets run once)
 //   CRACKKIT_BENCH_CASE_TIMEOUT_S  per case (default 300)
@@ -142,6 +145,7 @@ struct Case {
   int freq = 0;
   size_t entry = 0;
   bool naive = false;
+  bool reference = false;  // also time fracture()'s reference split, where the API has one
   bool sphere = false;
 };
 
@@ -153,6 +157,7 @@ struct Result {
   double rss0_mb = 0, peak_mb = 0;
   double naive_ms = -1, naive_cpu_ms = -1;
   std::string naive_error;
+  double ref_ms = -1, ref_cpu_ms = -1;
   std::vector<std::pair<std::string, double>> stats;  // FractureStats, every numeric field
 };
 
@@ -221,6 +226,14 @@ void child_case(const Case& c, const Entry& e, int reps, int fd) {
     for (auto& [k, v] : st) o << "stat." << k << " " << v << "\n";
     bool r_closed = r.closed_target;
     r = FractureResult{};
+    FractureOptions ref_opt = opt;
+    if (c.reference && bench_api::use_reference_split(ref_opt)) {
+      double c0 = cpu_s();
+      auto w0 = Clock::now();
+      FractureResult rr = fracture(target, e.pat, pl, ref_opt);
+      o << "ref_ms " << std::chrono::duration<double, std::milli>(Clock::now() - w0).count() << "\nref_cpu_ms "
+        << (cpu_s() - c0) * 1e3 << "\n";
+    }
     if (c.naive && r_closed) naive_part(target, e.pat, pl, o);  // the baseline is for closed targets
   } catch (const std::exception& ex) {
     std::string msg = ex.what();
@@ -303,6 +316,8 @@ Result run_forked(const Case& c, const Entry& e, int reps, double timeout_s) {
     else if (k == "naive_ms") res.naive_ms = x;
     else if (k == "naive_cpu_ms") res.naive_cpu_ms = x;
     else if (k == "naive_error") res.naive_error = v;
+    else if (k == "ref_ms") res.ref_ms = x;
+    else if (k == "ref_cpu_ms") res.ref_cpu_ms = x;
   }
   if (timed_out) res.ok = false, res.error = "timed out after " + fmt("%g", timeout_s) + " s (CRACKKIT_BENCH_CASE_TIMEOUT_S)";
   else if (WIFSIGNALED(status)) res.ok = false, res.error = std::string("crashed: ") + strsignal(WTERMSIG(status));
@@ -379,6 +394,7 @@ int main(int argc, char** argv) {
   const double naive_max = env_num("CRACKKIT_BENCH_NAIVE_MAX_TRIS", 120000);
   const int reps = std::max(1, static_cast<int>(env_num("CRACKKIT_BENCH_REPS", 3)));
   const double timeout_s = env_num("CRACKKIT_BENCH_CASE_TIMEOUT_S", 300);
+  const std::string ref_mode = env_str("CRACKKIT_BENCH_REFERENCE", "target");
 
   if (!fs::exists(lib_path)) {
     std::printf("bench_fracture_library: no library at %s (make bench builds it; or set CRACKKIT_BENCH_LIBRARY)\n",
@@ -456,6 +472,7 @@ int main(int argc, char** argv) {
         c.mesh = m;
         c.entry = i;
         c.naive = naive_mode == "all";
+        c.reference = ref_mode == "all";
         cases.push_back(c);
       }
   }
@@ -469,6 +486,7 @@ int main(int argc, char** argv) {
       c.entry = i;
       double n = 20.0 * f * f;
       c.naive = (naive_mode == "all" && n <= naive_max) || (naive_mode != "0" && f == 71 && i == e32);
+      c.reference = ref_mode == "all" || (ref_mode != "0" && (f == 32 || f == 71));
       cases.push_back(c);
     }
   }
@@ -503,9 +521,9 @@ int main(int argc, char** argv) {
 
   // ---- the table
   std::printf("\nfracture x shipped patterns: one case per row (wall = median wall of the calls; cpu = process CPU)\n");
-  std::printf("%-12s %-18s %4s %6s %6s %8s %6s %8s %6s %4s %8s %9s %9s %8s %8s %10s %8s\n", "case", "entry", "vols",
-              "p_tris", "walls", "tris", "pieces", "out_tris", "out/in", "open", "place_ms", "wall_ms", "cpu_ms",
-              "rss_MB", "+MB", "naive_ms", "ratio");
+  std::printf("%-12s %-18s %4s %6s %6s %8s %6s %8s %6s %4s %8s %9s %9s %8s %8s %10s %8s %9s %8s\n", "case", "entry",
+              "vols", "p_tris", "walls", "tris", "pieces", "out_tris", "out/in", "open", "place_ms", "wall_ms", "cpu_ms",
+              "rss_MB", "+MB", "naive_ms", "ratio", "ref_ms", "ref/wall");
   for (size_t i = 0; i < cases.size(); ++i) {
     const Case& c = cases[i];
     const Entry& e = entries[c.entry];
@@ -517,11 +535,13 @@ int main(int argc, char** argv) {
     }
     std::string naive = r.naive_ms > 0 ? fmt("%.1f", r.naive_ms) : r.naive_error.empty() ? "-" : "error";
     std::string ratio = r.naive_ms > 0 ? fmt("%.1fx", r.naive_ms / r.wall_ms) : "-";
-    std::printf("%-12s %-18s %4zu %6zu %6s %8.0f %6.0f %8.0f %6.2f %4.0f %8.2f %9.2f %9.2f %8.1f %8.1f %10s %8s\n",
+    std::string ref = r.ref_ms > 0 ? fmt("%.1f", r.ref_ms) : "-";
+    std::string ref_ratio = r.ref_ms > 0 ? fmt("%.1fx", r.ref_ms / r.wall_ms) : "-";
+    std::printf("%-12s %-18s %4zu %6zu %6s %8.0f %6.0f %8.0f %6.2f %4.0f %8.2f %9.2f %9.2f %8.1f %8.1f %10s %8s %9s %8s\n",
                 c.name.c_str(), e.key.c_str(), e.pat.volumes.size(), e.triangles,
                 e.wall_triangles < 0 ? "-" : std::to_string(e.wall_triangles).c_str(), r.tris, r.pieces, r.out_tris,
                 r.out_tris / std::max(r.tris, 1.0), r.open_pieces, r.place_ms, r.wall_ms, r.cpu_ms, r.peak_mb,
-                r.peak_mb - r.rss0_mb, naive.c_str(), ratio.c_str());
+                r.peak_mb - r.rss0_mb, naive.c_str(), ratio.c_str(), ref.c_str(), ref_ratio.c_str());
   }
   for (size_t i = 0; i < cases.size(); ++i)
     if (!results[i].naive_error.empty())
@@ -530,7 +550,9 @@ int main(int argc, char** argv) {
   std::printf("p_tris: the pattern's triangles (every volume's); walls: PATTERN.json stats.wall_triangles;\n"
               "out/in: the pieces' triangles over the target's; open: pieces of a closed target not closed;\n"
               "place_ms: ray_hit + place_pattern; rss_MB: the case's peak RSS (its own process: target,\n"
-              "library sample, fracture), +MB: above the RSS before fracture(); ratio: naive wall / wall.\n");
+              "library sample, fracture), +MB: above the RSS before fracture(); ratio: naive wall / wall;\n"
+              "ref_ms: one fracture() with the reference split (FractureOptions::Split::Corefine, where the API\n"
+              "has it), ref/wall: its wall over wall_ms.\n");
 
   // ---- every FractureStats field (times as ms)
   std::vector<std::string> stat_names;
@@ -758,6 +780,7 @@ int main(int argc, char** argv) {
                         {"cpu_ms", r.cpu_ms},       {"first_ms", r.first_ms}, {"calls", r.reps},
                         {"peak_rss_mb", r.peak_mb}, {"rss_before_mb", r.rss0_mb}});
         if (r.naive_ms > 0) row["naive_ms"] = r.naive_ms, row["naive_cpu_ms"] = r.naive_cpu_ms;
+        if (r.ref_ms > 0) row["reference_split_ms"] = r.ref_ms, row["reference_split_cpu_ms"] = r.ref_cpu_ms;
         Json st = Json::object();
         for (auto& [k, v] : r.stats) st[k] = v;
         row["stats"] = st;
