@@ -47,9 +47,6 @@ SurfaceHit finish_snap(const Mesh& m, Vec3 p, double max_distance, int bt, Vec3 
   return make_hit(m, bt, bp, dist);
 }
 
-// The exclusive upper end of ray_hit's t (the scan's starting "best").
-const double kRayTmax = std::nextafter(1e300, 0.0);
-
 Vec2 surface_uv_in(const Mesh& m, const Bounds& b, const SurfaceHit& hit) {
   if (m.has_uvs() && hit.triangle >= 0) {
     const auto& tr = m.triangles[hit.triangle];
@@ -103,7 +100,8 @@ std::optional<SurfaceHit> ray_hit(const Mesh& m, Vec3 origin, Vec3 dir) {
 }
 
 std::optional<SurfaceHit> ray_hit(const TargetQueries& q, Vec3 origin, Vec3 dir) {
-  auto h = q.bvh().intersect(Ray{origin, dir}, kRayTmax);
+  // t <= the double below 1e300: the scan's t < 1e300 (its starting "best").
+  auto h = q.bvh().intersect(Ray{origin, dir}, std::nextafter(1e300, 0.0));
   if (!h) return std::nullopt;
   return make_hit(q.mesh(), h->triangle, origin + dir * h->t, h->t * length(dir));
 }
