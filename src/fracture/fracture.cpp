@@ -39,8 +39,6 @@ struct PosHash {
     return static_cast<size_t>(x ^ (x >> 31));
   }
 };
-using EdgeKey = uint64_t;
-EdgeKey edge_key(uint32_t a, uint32_t b) { return (static_cast<uint64_t>(a) << 32) | b; }
 
 Vec3 tri_normal_raw(Vec3 a, Vec3 b, Vec3 c) { return cross(b - a, c - a); }
 
@@ -223,31 +221,25 @@ Work attribute(const SplitPart& part, const std::vector<uint32_t>& tris, const S
   return w;
 }
 
-// Edge-connected components of a welded mesh, in order of first triangle.
+// Connected components of a welded mesh, in order of first triangle. Joined
+// through shared vertices: pieces of a closed target are closed 2-manifolds,
+// where that is the same as through shared edges, and it needs no edge sort.
 std::vector<std::vector<uint32_t>> islands(const GeoMesh& g) {
-  std::vector<uint32_t> parent(g.tris.size());
+  std::vector<uint32_t> parent(g.points.size());
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](uint32_t x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
   };
-  std::vector<std::pair<EdgeKey, uint32_t>> uses;  // (undirected edge, triangle), sorted: a triangle meets the ones beside it
-  uses.reserve(g.tris.size() * 3);
-  for (uint32_t t = 0; t < g.tris.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      uint32_t a = g.tris[t][k], b = g.tris[t][(k + 1) % 3];
-      uses.emplace_back(edge_key(std::min(a, b), std::max(a, b)), t);
-    }
-  std::sort(uses.begin(), uses.end());
-  for (size_t i = 1; i < uses.size(); ++i)
-    if (uses[i].first == uses[i - 1].first) {
-      uint32_t x = find(uses[i - 1].second), y = find(uses[i].second);
+  for (const auto& t : g.tris)
+    for (int k = 1; k < 3; ++k) {
+      uint32_t x = find(t[0]), y = find(t[k]);
       if (x != y) parent[std::max(x, y)] = std::min(x, y);
     }
   std::vector<std::vector<uint32_t>> out;
-  std::vector<uint32_t> which(g.tris.size(), UINT32_MAX);
+  std::vector<uint32_t> which(g.points.size(), UINT32_MAX);
   for (uint32_t t = 0; t < g.tris.size(); ++t) {
-    uint32_t r = find(t);
+    uint32_t r = find(g.tris[t][0]);
     if (which[r] == UINT32_MAX) {
       which[r] = static_cast<uint32_t>(out.size());
       out.emplace_back();
@@ -336,14 +328,33 @@ Work subset(const Work& w, const std::vector<char>& drop) {
   o.piece = w.piece;
   o.piece.mesh.triangles.clear();
   o.piece.mesh.tri_material.clear();
+  o.piece.mesh.positions.clear();
+  o.piece.mesh.normals.clear();
+  o.piece.mesh.uvs.clear();
+  const Mesh& m = w.piece.mesh;
+  std::vector<uint32_t> vmap(m.positions.size(), UINT32_MAX), gmap(w.geo.points.size(), UINT32_MAX);
   for (size_t t = 0; t < w.geo.tris.size(); ++t) {
     if (drop[t]) continue;
-    o.piece.mesh.triangles.push_back(w.piece.mesh.triangles[t]);
-    o.piece.mesh.tri_material.push_back(w.piece.mesh.tri_material[t]);
-    o.geo.tris.push_back(w.geo.tris[t]);
+    std::array<uint32_t, 3> mt, gt;
+    for (int k = 0; k < 3; ++k) {
+      uint32_t v = m.triangles[t][k], g = w.geo.tris[t][k];
+      if (vmap[v] == UINT32_MAX) {
+        vmap[v] = static_cast<uint32_t>(o.piece.mesh.positions.size());
+        o.piece.mesh.positions.push_back(m.positions[v]);
+        if (m.has_normals()) o.piece.mesh.normals.push_back(m.normals[v]);
+        if (m.has_uvs()) o.piece.mesh.uvs.push_back(m.uvs[v]);
+      }
+      if (gmap[g] == UINT32_MAX) {
+        gmap[g] = static_cast<uint32_t>(o.geo.points.size());
+        o.geo.points.push_back(w.geo.points[g]);
+      }
+      mt[k] = vmap[v], gt[k] = gmap[g];
+    }
+    o.piece.mesh.triangles.push_back(mt);
+    o.piece.mesh.tri_material.push_back(m.tri_material[t]);
+    o.geo.tris.push_back(gt);
     o.cap.push_back(w.cap[t]);
   }
-  o.geo.points = w.geo.points;  // unused points are harmless for the measures; compacted on output
   return o;
 }
 

@@ -190,7 +190,7 @@ class Retriangulator {
     // Left of S -> E: the ring from E round to S; right: from S round to E.
     size_t first = faces.size();
     auto polygon = [&](int from, int to, int label) {
-      std::array<uint32_t, 4> q;
+      std::array<uint32_t, 4> q{};
       int m = 0;
       for (int i = from;; i = (i + 1) % 5) {
         q[m++] = ring[i];
