@@ -48,6 +48,13 @@ class PositionIndex {
 
 }  // namespace
 
+void weld_by_position(const std::vector<Vec3>& positions, std::vector<uint32_t>& remap, std::vector<Vec3>& unique) {
+  PositionIndex index(positions.size());
+  unique.clear();
+  remap.resize(positions.size());
+  for (size_t i = 0; i < positions.size(); ++i) remap[i] = index.id(positions[i], unique);
+}
+
 EdgeUse edge_use(size_t vertex_count, const std::vector<std::array<uint32_t, 3>>& triangles) {
   EdgeUse r;
   // Directed edges a -> b bucketed by a (counting sort), with their triangle.

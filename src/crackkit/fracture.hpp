@@ -29,6 +29,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -194,6 +195,7 @@ struct FractureStats {
   size_t cut_target = 0, cut_walls = 0, new_points = 0;  // one-pass split: re-triangulated triangles, crossing points
   int nudges = 0;                 // times the pattern was moved off a special position (docs/fracture.md)
   double seconds_split = 0, seconds_total = 0;
+  double seconds_prepare = 0;     // FractureTarget (0 when the caller prepared it)
   // Where the time goes. One-pass split: placing the walls, box selection,
   // exact predicates and crossing points (intersect), re-triangulation, labels
   // of the uncut parts, parts (assemble); then pieces (attributes, islands,
@@ -213,6 +215,25 @@ struct FractureResult {
   FractureStats stats;
 };
 
+// What fracture() needs of a target whatever the pattern and placement,
+// built once and kept between cracks (crackview's session and the fracture
+// tool hold one): the target welded by position, its topology checked (a
+// non-manifold or inside-out target throws here, as fracture() does), its
+// corner normals and bounds. It refers to `mesh`, which must outlive it
+// unchanged; copies share the data.
+class FractureTarget {
+ public:
+  explicit FractureTarget(const Mesh& mesh);
+  FractureTarget(Mesh&&) = delete;  // it would refer to a temporary
+  const Mesh& mesh() const;
+  bool closed() const;
+  struct Data;
+
+ private:
+  std::shared_ptr<const Data> data_;
+  friend FractureResult fracture(const FractureTarget&, const Pattern&, const Placement&, const FractureOptions&);
+};
+
 // Breaks `target` with `pattern` placed by `placement` (report §4.5, done
 // robustly): pieces = target ∩ volume_i (empty ones dropped, islands split)
 // plus the rest = target − ∪ volumes; caps from the volume walls inside the
@@ -225,6 +246,9 @@ struct FractureResult {
 // Throws Error(BadInput, "", ...) for targets it cannot split (non-manifold,
 // self-intersecting near the cracked zone, inconsistent orientation).
 FractureResult fracture(const Mesh& target, const Pattern& pattern, const Placement& placement,
+                        const FractureOptions& opt);
+// The same on a prepared target (no per-target work: what a game does per hit).
+FractureResult fracture(const FractureTarget& target, const Pattern& pattern, const Placement& placement,
                         const FractureOptions& opt);
 
 // A further impact on already broken pieces (the report's multiple impacts):

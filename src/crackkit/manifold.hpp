@@ -37,6 +37,10 @@ struct PositionTopology {
   bool open_clean() const { return overused_edges == 0 && misoriented_edges == 0 && zero_area == 0 && duplicate_triangles == 0; }
 };
 
+// Welds positions by their exact coordinates (-0 = +0): remap[i] is the index
+// of positions[i] among `unique`, in order of first appearance. Linear time.
+void weld_by_position(const std::vector<Vec3>& positions, std::vector<uint32_t>& remap, std::vector<Vec3>& unique);
+
 // Welds `positions` by exact coordinates and counts the defects above. With
 // `as_float`, the coordinates are first taken relative to `origin` and
 // rounded to float, as a glTF writer stores a piece re-centred at `origin`.

@@ -6,6 +6,7 @@
 // in-process, pieces into the simulation.
 #pragma once
 #include <array>
+#include <exception>
 #include <memory>
 #include <optional>
 #include <string>
@@ -110,6 +111,8 @@ class CrackSession {
  private:
   Mesh mesh_;
   std::unique_ptr<TargetQueries> queries_;  // on mesh_
+  std::unique_ptr<FractureTarget> prepared_;  // on mesh_; null when fracture refuses the target
+  std::exception_ptr prepare_error_;
   std::vector<std::pair<std::string, std::unique_ptr<Pattern>>> patterns_;
 };
 

@@ -45,13 +45,8 @@ Vec3 tri_normal_raw(Vec3 a, Vec3 b, Vec3 c) { return cross(b - a, c - a); }
 // Welds a mesh's positions (exact equality); triangle order and count kept.
 GeoMesh weld(const Mesh& m) {
   GeoMesh g;
-  std::unordered_map<Vec3, uint32_t, PosHash> idx;
-  std::vector<uint32_t> remap(m.positions.size());
-  for (size_t i = 0; i < m.positions.size(); ++i) {
-    auto [it, fresh] = idx.try_emplace(m.positions[i], static_cast<uint32_t>(g.points.size()));
-    if (fresh) g.points.push_back(m.positions[i]);
-    remap[i] = it->second;
-  }
+  std::vector<uint32_t> remap;
+  weld_by_position(m.positions, remap, g.points);
   g.tris.reserve(m.triangles.size());
   for (const auto& t : m.triangles) g.tris.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
   return g;
@@ -99,26 +94,16 @@ Vec2 planar_uv(Vec3 q, Vec3 n) {
 
 namespace {
 
-// The target with corner attributes ready for interpolation.
-struct Source {
-  const Mesh* mesh;
-  GeoMesh geo;
-  std::vector<std::array<Vec3, 3>> corner_normal;
-  std::vector<std::array<Vec2, 3>> corner_uv;
-};
-
-Source prepare_source(const Mesh& m, const Placement& pl) {
-  Source s;
-  s.mesh = &m;
-  s.geo = weld(m);
+// Corner normals of a target: its own, or smooth (area-weighted on the welded
+// mesh) when it has none; the face normal where either is zero.
+std::vector<std::array<Vec3, 3>> corner_normals(const Mesh& m, const GeoMesh& geo) {
   size_t nt = m.triangles.size();
-  s.corner_normal.resize(nt);
-  s.corner_uv.resize(nt);
+  std::vector<std::array<Vec3, 3>> out(nt);
   std::vector<Vec3> vn;
-  if (!m.has_normals()) {  // smooth normals on the welded mesh (area weighted)
-    vn.assign(s.geo.points.size(), Vec3{});
-    for (const auto& t : s.geo.tris) {
-      Vec3 n = tri_normal_raw(s.geo.points[t[0]], s.geo.points[t[1]], s.geo.points[t[2]]);
+  if (!m.has_normals()) {
+    vn.assign(geo.points.size(), Vec3{});
+    for (const auto& t : geo.tris) {
+      Vec3 n = tri_normal_raw(geo.points[t[0]], geo.points[t[1]], geo.points[t[2]]);
       for (int k = 0; k < 3; ++k) vn[t[k]] += n;
     }
   }
@@ -126,18 +111,59 @@ Source prepare_source(const Mesh& m, const Placement& pl) {
     const auto& tr = m.triangles[t];
     Vec3 fn = normalized(tri_normal_raw(m.positions[tr[0]], m.positions[tr[1]], m.positions[tr[2]]));
     for (int k = 0; k < 3; ++k) {
-      s.corner_normal[t][k] = m.has_normals() ? m.normals[tr[k]] : normalized(vn[s.geo.tris[t][k]]);
-      if (!(length(s.corner_normal[t][k]) > 0)) s.corner_normal[t][k] = fn;
-      if (m.has_uvs()) {
-        s.corner_uv[t][k] = m.uvs[tr[k]];
-      } else {
-        Vec3 q = (m.positions[tr[k]] - pl.origin) / pl.scale_xy;
-        s.corner_uv[t][k] = planar_uv({dot(q, pl.axis_x), dot(q, pl.axis_y), dot(q, -pl.direction)}, fn);
-      }
+      out[t][k] = m.has_normals() ? m.normals[tr[k]] : normalized(vn[geo.tris[t][k]]);
+      if (!(length(out[t][k]) > 0)) out[t][k] = fn;
     }
   }
-  return s;
+  return out;
 }
+
+// The UV of a target corner: its own, or (no UVs) the planar projection in
+// pattern space that caps use too.
+Vec2 corner_uv(const Mesh& m, uint32_t t, int k, const Placement& pl) {
+  const auto& tr = m.triangles[t];
+  if (m.has_uvs()) return m.uvs[tr[k]];
+  Vec3 fn = normalized(tri_normal_raw(m.positions[tr[0]], m.positions[tr[1]], m.positions[tr[2]]));
+  Vec3 q = (m.positions[tr[k]] - pl.origin) / pl.scale_xy;
+  return planar_uv({dot(q, pl.axis_x), dot(q, pl.axis_y), dot(q, -pl.direction)}, fn);
+}
+
+}  // namespace
+
+// What fracture() needs of a target whatever the pattern and placement.
+struct FractureTarget::Data {
+  const Mesh* mesh = nullptr;
+  GeoMesh geo;                                  // welded by position
+  std::vector<std::array<Vec3, 3>> corner_normal;
+  bool closed = false;
+  Bounds bounds;
+};
+
+FractureTarget::FractureTarget(const Mesh& mesh) {
+  if (mesh.triangles.empty()) fail_input("", "the target has no triangles");
+  auto d = std::make_shared<Data>();
+  d->mesh = &mesh;
+  d->geo = weld(mesh);
+  size_t bad = 0;
+  Topo topo = topology(d->geo, &bad);
+  if (topo == Topo::NonManifold)
+    fail_input("", "the target is not an oriented 2-manifold (" + std::to_string(bad) +
+                       " non-manifold, doubly used or degenerate edges/triangles); repair it (e.g. meshfix, "
+                       "CGAL PMP::repair_polygon_soup) first");
+  d->closed = topo == Topo::Closed;
+  if (d->closed && geo_volume(d->geo) < 0)
+    fail_input("", "the target is closed but inside out (negative volume): flip its triangles first");
+  d->corner_normal = corner_normals(mesh, d->geo);
+  d->bounds = bounds_of(d->geo.points);
+  data_ = std::move(d);
+}
+
+const Mesh& FractureTarget::mesh() const { return *data_->mesh; }
+bool FractureTarget::closed() const { return data_->closed; }
+
+namespace {
+
+using Source = FractureTarget::Data;
 
 struct VKey {
   uint32_t pos;
@@ -198,7 +224,8 @@ Work attribute(const SplitPart& part, const std::vector<uint32_t>& tris, const S
         Vec3 p = part.mesh.points[tr[k]];
         Vec3 l = barycentric(p, a, b, c);
         Vec3 n = normalized(src.corner_normal[s][0] * l.x + src.corner_normal[s][1] * l.y + src.corner_normal[s][2] * l.z);
-        Vec2 uv = src.corner_uv[s][0] * l.x + src.corner_uv[s][1] * l.y + src.corner_uv[s][2] * l.z;
+        Vec2 uv = corner_uv(*src.mesh, s, 0, pl) * l.x + corner_uv(*src.mesh, s, 1, pl) * l.y +
+                  corner_uv(*src.mesh, s, 2, pl) * l.z;
         o[k] = vertex(tr[k], mat, n, uv);
       }
       out.tri_material.push_back(mat);
@@ -722,21 +749,23 @@ constexpr int kMaxNudges = 8;
 
 FractureResult fracture(const Mesh& target, const Pattern& pattern, const Placement& pl, const FractureOptions& opt) {
   auto t0 = Clock::now();
-  if (target.triangles.empty()) fail_input("", "the target has no triangles");
+  FractureTarget prepared(target);
+  double prepare = secs_since(t0);
+  FractureResult r = fracture(prepared, pattern, pl, opt);
+  r.stats.seconds_prepare = prepare;
+  r.stats.seconds_total += prepare;
+  return r;
+}
+
+FractureResult fracture(const FractureTarget& prepared, const Pattern& pattern, const Placement& pl,
+                        const FractureOptions& opt) {
+  auto t0 = Clock::now();
   if (!(opt.density > 0)) fail_usage("--density: must be positive");
   if (pattern.volumes.empty()) fail_input(pattern.path, "the pattern has no volumes");
-  Source src = prepare_source(target, pl);
-  size_t bad = 0;
-  Topo topo = topology(src.geo, &bad);
-  if (topo == Topo::NonManifold)
-    fail_input("", "the target is not an oriented 2-manifold (" + std::to_string(bad) +
-                       " non-manifold, doubly used or degenerate edges/triangles); repair it (e.g. meshfix, "
-                       "CGAL PMP::repair_polygon_soup) first");
-  bool closed = topo == Topo::Closed;
-  if (closed && geo_volume(src.geo) < 0) {
-    fail_input("", "the target is closed but inside out (negative volume): flip its triangles first");
-  }
-  const Bounds tb = bounds_of(src.geo.points);
+  const Source& src = *prepared.data_;
+  const Mesh& target = *src.mesh;
+  const bool closed = src.closed;
+  const Bounds& tb = src.bounds;
   std::vector<int> ids;  // part.volume -> pattern volume id; the rest (last) -1
   for (const PatternVolume& pv : pattern.volumes) ids.push_back(pv.id);
   ids.push_back(-1);

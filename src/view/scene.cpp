@@ -317,6 +317,14 @@ CrackSession::CrackSession(const SceneObject& target) {
     mesh_ = merge_parts(parts);
   }
   queries_ = std::make_unique<TargetQueries>(mesh_);
+  // Fracture's per-target data, once: a crack then costs only the cut. A
+  // target fracture refuses (non-manifold, inside out) is still shown; the
+  // error comes with the first crack.
+  try {
+    prepared_ = std::make_unique<FractureTarget>(mesh_);
+  } catch (const Error&) {
+    prepare_error_ = std::current_exception();
+  }
 }
 
 std::optional<SurfaceHit> CrackSession::pick(const Ray& ray) const {
@@ -372,7 +380,8 @@ CrackSession::Preview CrackSession::preview(const Library& lib, const SurfaceHit
 }
 
 FractureResult CrackSession::crack(const Preview& p, const FractureOptions& opt) const {
-  return fracture(mesh_, *p.pattern, p.placement, opt);
+  if (!prepared_) std::rethrow_exception(prepare_error_);
+  return fracture(*prepared_, *p.pattern, p.placement, opt);
 }
 
 }  // namespace crackkit::view

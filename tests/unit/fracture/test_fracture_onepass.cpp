@@ -117,7 +117,9 @@ void expect_sealed(const Mesh& target, bool closed, const FractureResult& r, con
     EXPECT_TRUE(d.ok()) << "piece " << p.id << " as doubles: " << d.bad_edges << " bad edges, " << d.zero_area
                         << " zero-area";
     EXPECT_TRUE(p.closed) << "piece " << p.id << ": the manifest says not closed";
-    if (closed) EXPECT_GT(p.volume, 0) << "piece " << p.id;
+    if (closed) {
+      EXPECT_GT(p.volume, 0) << "piece " << p.id;
+    }
     sum += closed ? p.volume : area_of(p.mesh);
   }
   EXPECT_NEAR(sum / vt, 1.0, 1e-9) << (closed ? "volume" : "area") << " conserved";
