@@ -63,6 +63,9 @@ struct FractureOptions {
   // the tests compare with).
   enum class Split { OnePass, Corefine };
   Split split = Split::OnePass;
+  // Worker threads for the independent steps of the cut and of the pieces
+  // (0: one per hardware thread). The result is the same bits whatever it is.
+  unsigned threads = 0;
 };
 
 // A point on the target's surface.

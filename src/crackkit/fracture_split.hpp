@@ -90,8 +90,11 @@ struct OnePassTimings {
 // Exact: every decision is an exact orientation predicate on the input
 // doubles (CGAL's filtered Epick predicates); only the crossing points
 // themselves are rounded. Throws NotGeneralPosition (see above).
+// `threads`: workers for the re-triangulation (0: one per hardware thread);
+// the result is the same whatever the number.
 std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed, bool caps, const Walls& walls,
-                                      OnePassTimings* timings = nullptr, SplitCounts* counts = nullptr);
+                                      unsigned threads = 1, OnePassTimings* timings = nullptr,
+                                      SplitCounts* counts = nullptr);
 
 // Whether the target intersects itself (CGAL PMP::does_self_intersect): the
 // diagnosis when split_by_walls cannot find a consistent cut.

@@ -16,6 +16,7 @@
 #include "crackkit/fracture_split.hpp"
 #include "crackkit/geometry.hpp"
 #include "crackkit/manifold.hpp"
+#include "crackkit/parallel.hpp"
 #include "crackkit/rng.hpp"
 
 namespace crackkit {
@@ -541,20 +542,22 @@ FractureResult assemble(const std::vector<SplitPart>& parts, const Source& src, 
     materials.push_back(m);
     interior = static_cast<int>(materials.size()) - 1;
   }
-  std::vector<Work> ws;
-  for (const SplitPart& part : parts) {
+  // Each part into its pieces: independent, spread over the workers, kept in part order.
+  std::vector<std::vector<Work>> per_part(parts.size());
+  parallel_for(parts.size(), opt.threads, [&](size_t pi, unsigned) {
+    const SplitPart& part = parts[pi];
     std::vector<uint32_t> all(part.mesh.tris.size());
     std::iota(all.begin(), all.end(), 0);
     Work whole = attribute(part, all, src, pl, materials, interior);
     std::vector<std::vector<uint32_t>> isl = islands(whole.geo);
     // Cavities (inward islands) belong to the island that contains them.
     std::vector<double> vols(isl.size(), 0);
-    if (closed) {
+    if (closed && isl.size() > 1) {
+      const GeoMesh& g = whole.geo;
       for (size_t i = 0; i < isl.size(); ++i) {
-        GeoMesh g;
-        g.points = whole.geo.points;
-        for (uint32_t t : isl[i]) g.tris.push_back(whole.geo.tris[t]);
-        vols[i] = geo_volume(g);
+        Vec3 o = g.points[g.tris[isl[i][0]][0]];
+        for (uint32_t t : isl[i])
+          vols[i] += dot(g.points[g.tris[t][0]] - o, cross(g.points[g.tris[t][1]] - o, g.points[g.tris[t][2]] - o)) / 6;
       }
       for (size_t i = 0; i < isl.size(); ++i) {
         if (vols[i] >= 0 || isl[i].empty()) continue;
@@ -570,18 +573,28 @@ FractureResult assemble(const std::vector<SplitPart>& parts, const Source& src, 
         }
       }
     }
+    size_t nonempty = 0;
+    for (const auto& one : isl) nonempty += !one.empty();
     for (auto& one : isl) {
       if (one.empty()) continue;
-      std::sort(one.begin(), one.end());
-      std::vector<char> drop(whole.geo.tris.size(), 1);
-      for (uint32_t t : one) drop[t] = 0;
-      Work w = isl.size() == 1 ? whole : subset(whole, drop);
+      Work w;
+      if (nonempty == 1) {
+        w = std::move(whole);
+      } else {
+        std::sort(one.begin(), one.end());
+        std::vector<char> drop(whole.geo.tris.size(), 1);
+        for (uint32_t t : one) drop[t] = 0;
+        w = subset(whole, drop);
+      }
       w.piece.source_volume = volume_ids[part.volume];
       w.piece.impact = impact_index;
       measure(w, closed, opt.density);
-      ws.push_back(std::move(w));
+      per_part[pi].push_back(std::move(w));
     }
-  }
+  });
+  std::vector<Work> ws;
+  for (auto& pp : per_part)
+    for (Work& w : pp) ws.push_back(std::move(w));
 
   CapMatch cm = match_caps(ws);
   // Small pieces merge into the neighbour with the largest shared interface.
@@ -796,7 +809,7 @@ FractureResult fracture(const FractureTarget& prepared, const Pattern& pattern, 
       SplitCounts ct;
       if (overlap(tb, pb)) {
         try {
-          parts = split_by_walls(src.geo, closed, opt.caps, walls, &tm, &ct);
+          parts = split_by_walls(src.geo, closed, opt.caps, walls, opt.threads, &tm, &ct);
         } catch (const NotGeneralPosition& e) {
           if (attempt < kMaxNudges) continue;
           if (self_intersects(src.geo))

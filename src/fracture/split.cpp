@@ -39,6 +39,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
+#include <memory>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -47,6 +48,7 @@
 #include <unordered_set>
 
 #include "crackkit/fracture_split.hpp"
+#include "crackkit/parallel.hpp"
 
 namespace crackkit::fracture_detail {
 namespace {
@@ -450,7 +452,7 @@ bool inside_target(const GeoMesh& g, Vec3 p) {
 }  // namespace
 
 std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed, bool caps, const Walls& walls,
-                                      OnePassTimings* timings, SplitCounts* counts) {
+                                      unsigned threads, OnePassTimings* timings, SplitCounts* counts) {
   OnePassTimings tm_local;
   SplitCounts ct_local;
   OnePassTimings& T = timings ? *timings : tm_local;
@@ -617,18 +619,10 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   C.new_points = pts.fresh.size();
   T.intersect += secs(t1);
 
-  // 3. Every cut triangle re-triangulated, its faces labelled.
+  // 3. Every cut triangle (target, and wall when caps are wanted)
+  // re-triangulated, its faces labelled: independent tasks, spread over the
+  // workers, merged in task order.
   auto t2 = Clock::now();
-  Retriangulator retri(pts);
-  std::vector<Retriangulator::Face> faces;
-  std::vector<uint32_t> face_begin;  // per cut target triangle, into faces (by order of `cut`)
-  std::vector<uint32_t> cut;         // cut target triangles, ascending
-  std::vector<char> touched(target.tris.size(), 0);
-  std::vector<int> vlabel(target.points.size(), INT32_MIN);
-  std::array<std::vector<uint32_t>, 3> on_edge;
-  std::vector<uint32_t> inner;
-  std::vector<std::array<int, 4>> sides;
-  std::array<int, 3> corner_label;
   auto sort_edge = [&](std::vector<uint32_t>& e, bool reversed) {
     std::sort(e.begin(), e.end(), [&](uint32_t a, uint32_t b) {
       double pa = pts.param[a - pts.nt - pts.nw], pb = pts.param[b - pts.nt - pts.nw];
@@ -642,57 +636,64 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     if (lab[v] == INT32_MIN) lab[v] = l;
     else if (lab[v] != l) special("a vertex gets two cells (rounding)");
   };
-  // Segments are sorted by target triangle already (pairs were).
+  struct Task {
+    bool wall;
+    uint32_t tri;          // target or wall triangle
+    size_t begin, end;     // its segments: segs[order[begin..end)]
+    std::vector<Retriangulator::Face> faces;
+    std::array<int, 3> corner_label;
+  };
+  std::vector<uint32_t> order(segs.size());  // segments by target triangle (as made), then by wall
+  std::iota(order.begin(), order.end(), 0);
+  std::vector<Task> tasks;
   for (size_t i = 0; i < segs.size();) {
     size_t j = i;
     while (j < segs.size() && segs[j].t == segs[i].t) ++j;
-    uint32_t t = segs[i].t;
-    const auto& tt = target.tris[t];
-    for (auto& e : on_edge) e.clear();
-    inner.clear();
-    sides.clear();
-    for (size_t s = i; s < j; ++s) {
-      for (const End* e : {&segs[s].start, &segs[s].end}) {
-        if (e->tedge >= 0) on_edge[e->tedge].push_back(e->pid);
-        else inner.push_back(e->pid);
-      }
-      // Left of start -> end, seen from t's outside: the wall's back (its own cell).
-      const auto& c = walls.cells[segs[s].w];
-      sides.push_back({static_cast<int>(segs[s].start.pid), static_cast<int>(segs[s].end.pid), cell_label(c[0]),
-                       cell_label(c[1])});
-    }
-    std::sort(inner.begin(), inner.end());
-    inner.erase(std::unique(inner.begin(), inner.end()), inner.end());
-    for (int e = 0; e < 3; ++e) sort_edge(on_edge[e], tt[e] > tt[(e + 1) % 3]);
-    cut.push_back(t);
-    face_begin.push_back(static_cast<uint32_t>(faces.size()));
-    if (!retri.run_one_segment(tt, on_edge, inner, sides, faces, corner_label))
-      retri.run(tt, on_edge, inner, sides, faces, corner_label);
-    for (int k = 0; k < 3; ++k) set_corner(vlabel, tt[k], corner_label[k]);
-    touched[t] = 1;
+    tasks.push_back({false, segs[i].t, i, j, {}, {}});
     i = j;
   }
-  face_begin.push_back(static_cast<uint32_t>(faces.size()));
-  C.cut_target = cut.size();
-
-  // Caps: every cut wall re-triangulated, its faces inside the target kept.
-  std::vector<Retriangulator::Face> cap_faces;
-  std::vector<uint32_t> cap_wall;  // per cap face: the wall triangle
-  std::vector<char> wall_touched(W.tris.size(), 0);
-  std::vector<int> wlabel(W.points.size(), INT32_MIN);  // 1 inside the target, 0 outside
+  const size_t target_tasks = tasks.size();
   if (caps) {
-    std::vector<uint32_t> order(segs.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return segs[a].w < segs[b].w; });
-    for (size_t i = 0; i < order.size();) {
+    std::vector<uint32_t> by_wall(segs.size());
+    std::iota(by_wall.begin(), by_wall.end(), 0);
+    std::stable_sort(by_wall.begin(), by_wall.end(), [&](uint32_t a, uint32_t b) { return segs[a].w < segs[b].w; });
+    order.insert(order.end(), by_wall.begin(), by_wall.end());
+    for (size_t i = segs.size(); i < order.size();) {
       size_t j = i;
-      uint32_t w = segs[order[i]].w;
-      while (j < order.size() && segs[order[j]].w == w) ++j;
-      const auto& wt = W.tris[w];
-      for (auto& e : on_edge) e.clear();
-      inner.clear();
-      sides.clear();
-      for (size_t s = i; s < j; ++s) {
+      while (j < order.size() && segs[order[j]].w == segs[order[i]].w) ++j;
+      tasks.push_back({true, segs[order[i]].w, i, j, {}, {}});
+      i = j;
+    }
+  }
+  std::vector<std::unique_ptr<Retriangulator>> workers(worker_count(threads));
+  parallel_for(tasks.size(), threads, [&](size_t ti, unsigned worker) {
+    auto& retri = workers[worker];
+    if (!retri) retri = std::make_unique<Retriangulator>(pts);
+    Task& task = tasks[ti];
+    std::array<std::vector<uint32_t>, 3> on_edge;
+    std::vector<uint32_t> inner;
+    std::vector<std::array<int, 4>> sides;
+    if (!task.wall) {
+      const auto& tt = target.tris[task.tri];
+      for (size_t s = task.begin; s < task.end; ++s) {
+        const Segment& sg = segs[order[s]];
+        for (const End* e : {&sg.start, &sg.end}) {
+          if (e->tedge >= 0) on_edge[e->tedge].push_back(e->pid);
+          else inner.push_back(e->pid);
+        }
+        // Left of start -> end, seen from t's outside: the wall's back (its own cell).
+        const auto& c = walls.cells[sg.w];
+        sides.push_back({static_cast<int>(sg.start.pid), static_cast<int>(sg.end.pid), cell_label(c[0]),
+                         cell_label(c[1])});
+      }
+      std::sort(inner.begin(), inner.end());
+      inner.erase(std::unique(inner.begin(), inner.end()), inner.end());
+      for (int e = 0; e < 3; ++e) sort_edge(on_edge[e], tt[e] > tt[(e + 1) % 3]);
+      if (!retri->run_one_segment(tt, on_edge, inner, sides, task.faces, task.corner_label))
+        retri->run(tt, on_edge, inner, sides, task.faces, task.corner_label);
+    } else {
+      const auto& wt = W.tris[task.tri];
+      for (size_t s = task.begin; s < task.end; ++s) {
         const Segment& sg = segs[order[s]];
         for (const End* e : {&sg.start, &sg.end}) {
           if (e->wedge >= 0) on_edge[e->wedge].push_back(e->pid);
@@ -701,27 +702,41 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
         // Left of start -> end, seen from w's front: outside the target.
         sides.push_back({static_cast<int>(sg.start.pid), static_cast<int>(sg.end.pid), 0, 1});
       }
-      for (auto& e : on_edge) {
-        std::sort(e.begin(), e.end());
-        e.erase(std::unique(e.begin(), e.end()), e.end());
-      }
       std::sort(inner.begin(), inner.end());
       inner.erase(std::unique(inner.begin(), inner.end()), inner.end());
       for (int e = 0; e < 3; ++e) sort_edge(on_edge[e], wt[e] > wt[(e + 1) % 3]);
       std::array<uint32_t, 3> corners{wt[0] + pts.nt, wt[1] + pts.nt, wt[2] + pts.nt};
-      size_t before = cap_faces.size();
-      retri.run(corners, on_edge, inner, sides, cap_faces, corner_label);
+      retri->run(corners, on_edge, inner, sides, task.faces, task.corner_label);
       // Keep the inside faces only.
-      size_t kept = before;
-      for (size_t f = before; f < cap_faces.size(); ++f)
-        if (cap_faces[f].label == 1) cap_faces[kept++] = cap_faces[f];
-      cap_faces.resize(kept);
-      cap_wall.resize(kept, w);
-      for (int k = 0; k < 3; ++k) set_corner(wlabel, wt[k], corner_label[k]);
-      wall_touched[w] = 1;
-      i = j;
+      std::erase_if(task.faces, [](const Retriangulator::Face& f) { return f.label != 1; });
+    }
+  });
+  std::vector<Retriangulator::Face> faces;
+  std::vector<uint32_t> face_begin;  // per cut target triangle, into faces (in target order)
+  std::vector<char> touched(target.tris.size(), 0);
+  std::vector<int> vlabel(target.points.size(), INT32_MIN);
+  std::vector<Retriangulator::Face> cap_faces;
+  std::vector<uint32_t> cap_wall;  // per cap face: the wall triangle
+  std::vector<char> wall_touched(W.tris.size(), 0);
+  std::vector<int> wlabel(W.points.size(), INT32_MIN);  // 1 inside the target, 0 outside
+  for (size_t ti = 0; ti < tasks.size(); ++ti) {
+    Task& task = tasks[ti];
+    if (!task.wall) {
+      const auto& tt = target.tris[task.tri];
+      face_begin.push_back(static_cast<uint32_t>(faces.size()));
+      faces.insert(faces.end(), task.faces.begin(), task.faces.end());
+      for (int k = 0; k < 3; ++k) set_corner(vlabel, tt[k], task.corner_label[k]);
+      touched[task.tri] = 1;
+    } else {
+      const auto& wt = W.tris[task.tri];
+      cap_faces.insert(cap_faces.end(), task.faces.begin(), task.faces.end());
+      cap_wall.resize(cap_faces.size(), task.tri);
+      for (int k = 0; k < 3; ++k) set_corner(wlabel, wt[k], task.corner_label[k]);
+      wall_touched[task.tri] = 1;
     }
   }
+  face_begin.push_back(static_cast<uint32_t>(faces.size()));
+  C.cut_target = target_tasks;
   C.cut_walls = std::count(wall_touched.begin(), wall_touched.end(), 1);
   T.triangulate += secs(t2);
 
