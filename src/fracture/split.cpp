@@ -96,6 +96,49 @@ struct EdgeKeyHash {
     return static_cast<size_t>(h ^ (h >> 29));
   }
 };
+// Open addressing from an EdgeKey to a point id (std::unordered_map
+// allocates a node per entry; this is the hot map of the cut).
+class EdgeMap {
+ public:
+  explicit EdgeMap(size_t n) {
+    size_t cap = 64;
+    while (cap < 2 * n) cap <<= 1;
+    keys_.resize(cap);
+    vals_.assign(cap, kEmpty);
+  }
+  // The value at `k`, and whether it was just inserted (as kNone).
+  std::pair<uint32_t*, bool> try_emplace(const EdgeKey& k) {
+    size_t mask = keys_.size() - 1;
+    for (size_t i = EdgeKeyHash()(k) & mask;; i = (i + 1) & mask) {
+      if (vals_[i] == kEmpty) {
+        if (++size_ * 2 > keys_.size()) {
+          grow();
+          return try_emplace(k);
+        }
+        keys_[i] = k;
+        vals_[i] = kNone;
+        return {&vals_[i], true};
+      }
+      if (keys_[i] == k) return {&vals_[i], false};
+    }
+  }
+
+ private:
+  static constexpr uint32_t kEmpty = UINT32_MAX - 1;
+  void grow() {
+    std::vector<EdgeKey> keys = std::move(keys_);
+    std::vector<uint32_t> vals = std::move(vals_);
+    keys_.assign(keys.size() * 2, EdgeKey{});
+    vals_.assign(keys.size() * 2, kEmpty);
+    size_ = 0;
+    for (size_t i = 0; i < keys.size(); ++i)
+      if (vals[i] != kEmpty) *try_emplace(keys[i]).first = vals[i];
+  }
+  std::vector<EdgeKey> keys_;
+  std::vector<uint32_t> vals_;
+  size_t size_ = 0;
+};
+
 struct PosHash {
   size_t operator()(const Vec3& p) const {
     auto bits = [](double d) {
@@ -538,9 +581,7 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   // 2. Segments t ∩ w and their end points, by exact predicates.
   auto t1 = Clock::now();
   Points pts{&target, &W, {}, {}, static_cast<uint32_t>(target.points.size()), static_cast<uint32_t>(W.points.size())};
-  std::unordered_map<EdgeKey, uint32_t, EdgeKeyHash> xcache, ycache;  // (target edge, wall) / (wall edge, target)
-  xcache.reserve(pairs.size());
-  ycache.reserve(pairs.size());
+  EdgeMap xcache(pairs.size()), ycache(pairs.size());  // (target edge, wall) / (wall edge, target) -> point
   std::unordered_set<Vec3, PosHash> fresh_at;
   std::vector<Segment> segs;
   auto fresh_point = [&](Vec3 p, double lambda, const Vec3* corners_a, const Vec3* corners_b) {
@@ -575,18 +616,18 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
       if (sT[i] == sT[k]) continue;
       uint32_t lo = std::min(tt[i], tt[k]), hi = std::max(tt[i], tt[k]);
       EdgeKey key{(static_cast<uint64_t>(lo) << 32) | hi, w};
-      auto [it, fresh] = xcache.try_emplace(key, kNone);
+      auto [it, fresh] = xcache.try_emplace(key);
       if (fresh) {
         const Vec3 &A = target.points[lo], &B = target.points[hi];
         if (line_through_triangle(A, B, Q)) {
           double lambda;
           Vec3 X = crossing(A, B, Q[0], cross(Q[1] - Q[0], Q[2] - Q[0]), lambda);
-          it->second = fresh_point(X, lambda, P, Q);
+          *it = fresh_point(X, lambda, P, Q);
         }
       }
-      if (it->second == kNone) continue;
+      if (*it == kNone) continue;
       if (n == 6) special("too many crossings");
-      ends[n].pid = it->second;
+      ends[n].pid = *it;
       ends[n].tedge = static_cast<int8_t>(i);
       starts[n++] = sT[i] < 0 && sT[k] > 0;  // t's entry edge along n_t x n_w
     }
@@ -595,18 +636,18 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
       if (sW[j] == sW[l]) continue;
       uint32_t lo = std::min(wt[j], wt[l]), hi = std::max(wt[j], wt[l]);
       EdgeKey key{(static_cast<uint64_t>(lo) << 32) | hi, t};
-      auto [it, fresh] = ycache.try_emplace(key, kNone);
+      auto [it, fresh] = ycache.try_emplace(key);
       if (fresh) {
         const Vec3 &A = W.points[lo], &B = W.points[hi];
         if (line_through_triangle(A, B, P)) {
           double mu;
           Vec3 Y = crossing(A, B, P[0], cross(P[1] - P[0], P[2] - P[0]), mu);
-          it->second = fresh_point(Y, mu, P, Q);
+          *it = fresh_point(Y, mu, P, Q);
         }
       }
-      if (it->second == kNone) continue;
+      if (*it == kNone) continue;
       if (n == 6) special("too many crossings");
-      ends[n].pid = it->second;
+      ends[n].pid = *it;
       ends[n].wedge = static_cast<int8_t>(j);
       starts[n++] = sW[j] > 0 && sW[l] < 0;  // w's entry edge along n_t x n_w
     }
