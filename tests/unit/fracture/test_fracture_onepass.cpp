@@ -125,12 +125,13 @@ void expect_sealed(const Mesh& target, bool closed, const FractureResult& r, con
   EXPECT_NEAR(sum / vt, 1.0, 1e-9) << (closed ? "volume" : "area") << " conserved";
 }
 
-// Per pattern volume (-1: the rest): the total volume of its pieces, and their count.
+// Per pattern volume (-1: the rest): the total volume (open targets: area)
+// of its pieces, and their count.
 std::map<int, std::pair<double, int>> by_source(const FractureResult& r) {
   std::map<int, std::pair<double, int>> m;
   for (const Piece& p : r.pieces) {
     auto& e = m[p.source_volume];
-    e.first += p.volume;
+    e.first += r.closed_target ? p.volume : area_of(p.mesh);
     e.second += 1;
   }
   return m;
@@ -139,15 +140,16 @@ std::map<int, std::pair<double, int>> by_source(const FractureResult& r) {
 }  // namespace
 
 // The one pass gives what the corefinement gives: the same pieces per pattern
-// volume, the same volumes to 1e-9 of the target's, on random placements.
+// volume, the same volumes (open targets: areas) to 1e-9 of the target's, on
+// random placements, spins and forces over every bundled mesh.
 TEST(FractureOnePass, AgreesWithCorefinementOnRandomPlacements) {
   Pcg32 rng(2024);
   int compared = 0;
-  for (const char* name : {"box", "icosphere", "cup", "heart"}) {
+  for (const char* name : {"box", "plate", "icosphere", "cup", "bowl", "heart", "open_bowl"}) {
     Mesh m = read_mesh(mesh_path(name));
-    double vt = volume_of(m);
+    double vt = std::string(name) == "open_bowl" ? area_of(m) : volume_of(m);
     std::vector<Pattern> pats = patterns();
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 0; k < 5; ++k) {
       const Pattern& pat = pats[k % pats.size()];
       Shot s{random_surface_point(m, rng), rng.uniform(0.0, 360.0), rng.uniform(0.5, 2.0)};
       FractureOptions core;
@@ -168,7 +170,7 @@ TEST(FractureOnePass, AgreesWithCorefinementOnRandomPlacements) {
       ++compared;
     }
   }
-  EXPECT_GE(compared, 20);
+  EXPECT_GE(compared, 28);
 }
 
 // Hundreds of random impacts over every bundled mesh: every piece closed by
