@@ -49,4 +49,14 @@ void parallel_for(size_t n, unsigned threads, Task&& task) {
   if (failed) std::rethrow_exception(failed);
 }
 
+// The same, handing out the costliest tasks first (cost[i] an estimate), so
+// that one big task does not start last and keep every other worker waiting.
+template <class Task>
+void parallel_for_costliest_first(const std::vector<size_t>& cost, unsigned threads, Task&& task) {
+  std::vector<size_t> order(cost.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cost[a] > cost[b]; });
+  parallel_for(order.size(), threads, [&](size_t i, unsigned worker) { task(order[i], worker); });
+}
+
 }  // namespace crackkit

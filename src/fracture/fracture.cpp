@@ -544,7 +544,9 @@ FractureResult assemble(const std::vector<SplitPart>& parts, const Source& src, 
   }
   // Each part into its pieces: independent, spread over the workers, kept in part order.
   std::vector<std::vector<Work>> per_part(parts.size());
-  parallel_for(parts.size(), opt.threads, [&](size_t pi, unsigned) {
+  std::vector<size_t> cost(parts.size());
+  for (size_t i = 0; i < parts.size(); ++i) cost[i] = parts[i].mesh.tris.size();
+  parallel_for_costliest_first(cost, opt.threads, [&](size_t pi, unsigned) {
     const SplitPart& part = parts[pi];
     std::vector<uint32_t> all(part.mesh.tris.size());
     std::iota(all.begin(), all.end(), 0);

@@ -707,7 +707,9 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     }
   }
   std::vector<std::unique_ptr<Retriangulator>> workers(worker_count(threads));
-  parallel_for(tasks.size(), threads, [&](size_t ti, unsigned worker) {
+  std::vector<size_t> cost(tasks.size());  // a wall's triangulation grows with its points
+  for (size_t i = 0; i < tasks.size(); ++i) cost[i] = (tasks[i].end - tasks[i].begin) * (tasks[i].wall ? 4 : 1);
+  parallel_for_costliest_first(cost, threads, [&](size_t ti, unsigned worker) {
     auto& retri = workers[worker];
     if (!retri) retri = std::make_unique<Retriangulator>(pts);
     Task& task = tasks[ti];
