@@ -611,46 +611,36 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     End ends[6];
     bool starts[6];
     int n = 0;
-    for (int i = 0; i < 3; ++i) {
-      int k = (i + 1) % 3;
-      if (sT[i] == sT[k]) continue;
-      uint32_t lo = std::min(tt[i], tt[k]), hi = std::max(tt[i], tt[k]);
-      EdgeKey key{(static_cast<uint64_t>(lo) << 32) | hi, w};
-      auto [it, fresh] = xcache.try_emplace(key);
-      if (fresh) {
-        const Vec3 &A = target.points[lo], &B = target.points[hi];
-        if (line_through_triangle(A, B, Q)) {
-          double lambda;
-          Vec3 X = crossing(A, B, Q[0], cross(Q[1] - Q[0], Q[2] - Q[0]), lambda);
-          *it = fresh_point(X, lambda, P, Q);
+    // The edges of one triangle (corners c, vertex ids ids, signs s against the
+    // other triangle's plane, points of `mesh`) that cross the other triangle
+    // (corners o, plane through o): each a point, cached by (edge, other).
+    // `entry_sign`: the sign of the first corner of the edge along which the
+    // segment enters this triangle (along n_t x n_w: -1 for the target, whose
+    // entry edge starts behind the wall; +1 for the wall).
+    auto cross_edges = [&](const std::array<uint32_t, 3>& ids, const int* sg, const GeoMesh& mesh, const Vec3* o,
+                           uint32_t other, EdgeMap& cache, int entry_sign, bool on_target) {
+      for (int i = 0; i < 3; ++i) {
+        int k = (i + 1) % 3;
+        if (sg[i] == sg[k]) continue;
+        uint32_t lo = std::min(ids[i], ids[k]), hi = std::max(ids[i], ids[k]);
+        auto [it, fresh] = cache.try_emplace(EdgeKey{(static_cast<uint64_t>(lo) << 32) | hi, other});
+        if (fresh) {
+          const Vec3 &A = mesh.points[lo], &B = mesh.points[hi];
+          if (line_through_triangle(A, B, o)) {
+            double lambda;
+            Vec3 X = crossing(A, B, o[0], cross(o[1] - o[0], o[2] - o[0]), lambda);
+            *it = fresh_point(X, lambda, P, Q);
+          }
         }
+        if (*it == kNone) continue;
+        if (n == 6) special("too many crossings");
+        ends[n].pid = *it;
+        (on_target ? ends[n].tedge : ends[n].wedge) = static_cast<int8_t>(i);
+        starts[n++] = sg[i] == entry_sign && sg[k] == -entry_sign;
       }
-      if (*it == kNone) continue;
-      if (n == 6) special("too many crossings");
-      ends[n].pid = *it;
-      ends[n].tedge = static_cast<int8_t>(i);
-      starts[n++] = sT[i] < 0 && sT[k] > 0;  // t's entry edge along n_t x n_w
-    }
-    for (int j = 0; j < 3; ++j) {
-      int l = (j + 1) % 3;
-      if (sW[j] == sW[l]) continue;
-      uint32_t lo = std::min(wt[j], wt[l]), hi = std::max(wt[j], wt[l]);
-      EdgeKey key{(static_cast<uint64_t>(lo) << 32) | hi, t};
-      auto [it, fresh] = ycache.try_emplace(key);
-      if (fresh) {
-        const Vec3 &A = W.points[lo], &B = W.points[hi];
-        if (line_through_triangle(A, B, P)) {
-          double mu;
-          Vec3 Y = crossing(A, B, P[0], cross(P[1] - P[0], P[2] - P[0]), mu);
-          *it = fresh_point(Y, mu, P, Q);
-        }
-      }
-      if (*it == kNone) continue;
-      if (n == 6) special("too many crossings");
-      ends[n].pid = *it;
-      ends[n].wedge = static_cast<int8_t>(j);
-      starts[n++] = sW[j] > 0 && sW[l] < 0;  // w's entry edge along n_t x n_w
-    }
+    };
+    cross_edges(tt, sT, target, Q, w, xcache, -1, true);  // X points: target edges through the wall
+    cross_edges(wt, sW, W, P, t, ycache, +1, false);      // Y points: wall edges through the target triangle
     if (n == 0) continue;
     if (n != 2 || starts[0] == starts[1]) special("a target triangle and a crack wall meet in more than a segment");
     Segment s{t, w, starts[0] ? ends[0] : ends[1], starts[0] ? ends[1] : ends[0]};

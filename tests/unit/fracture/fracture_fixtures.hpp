@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "crackkit/icosphere.hpp"
@@ -155,6 +156,17 @@ inline crackkit::Pattern loft(const Partition& part, double depth, int layers = 
     for (Vec3 p : v.mesh.positions)
       for (int k = 0; k < 3; ++k) pat.extent.lo[k] = std::min(pat.extent.lo[k], p[k]), pat.extent.hi[k] = std::max(pat.extent.hi[k], p[k]);
   return pat;
+}
+
+// A bundled mesh (data/meshes, made by crackdata).
+inline std::string bundled_mesh(const std::string& name) {
+  return std::string(CRACKKIT_SOURCE_DIR) + "/data/meshes/" + name + ".obj";
+}
+
+// The two patterns the bundled-mesh tests cut with: a jittered 3 x 3 grid and
+// 2 rings x 7 sectors, lofted through 2 and 3 layers.
+inline std::vector<crackkit::Pattern> two_patterns() {
+  return {loft(jittered_grid(3, 1.0, 3, {0.04, -0.02}), 0.3), loft(radial(2, 7, 0.45), 0.25, 3)};
 }
 
 }  // namespace fixtures

@@ -13,12 +13,8 @@ using namespace crackkit;
 using namespace checks;
 
 namespace {
-std::string mesh_path(const std::string& name) { return std::string(CRACKKIT_SOURCE_DIR) + "/data/meshes/" + name + ".obj"; }
-
-std::vector<Pattern> patterns() {
-  return {fixtures::loft(fixtures::jittered_grid(3, 1.0, 3, {0.04, -0.02}), 0.3),
-          fixtures::loft(fixtures::radial(2, 7, 0.45), 0.25, 3)};
-}
+std::string mesh_path(const std::string& name) { return fixtures::bundled_mesh(name); }
+std::vector<Pattern> patterns() { return fixtures::two_patterns(); }
 // Two impacts per mesh: from above (+y, the meshes' up) and from the side (+x).
 std::vector<Vec3> impacts(const Mesh& m) {
   Bounds b = bounds(m);

@@ -19,12 +19,13 @@ using namespace checks;
 
 namespace {
 
-std::string mesh_path(const std::string& name) { return std::string(CRACKKIT_SOURCE_DIR) + "/data/meshes/" + name + ".obj"; }
+std::string mesh_path(const std::string& name) { return fixtures::bundled_mesh(name); }
 
+// The bundled tests' two, and a finer grid through 4 layers.
 std::vector<Pattern> patterns() {
-  return {fixtures::loft(fixtures::jittered_grid(3, 1.0, 3, {0.04, -0.02}), 0.3),
-          fixtures::loft(fixtures::radial(2, 7, 0.45), 0.25, 3),
-          fixtures::loft(fixtures::jittered_grid(5, 0.9, 11), 0.2, 4)};
+  std::vector<Pattern> p = fixtures::two_patterns();
+  p.push_back(fixtures::loft(fixtures::jittered_grid(5, 0.9, 11), 0.2, 4));
+  return p;
 }
 
 // The engine's view, written here without the library's code: weld by the
