@@ -46,6 +46,14 @@ class PositionIndex {
   std::vector<uint32_t> slots_;
 };
 
+// Buckets are a vertex's few edges: insertion sort beats std::sort's set-up.
+template <class It>
+void sort_small(It lo, It hi) {
+  if (hi - lo > 32) return std::sort(lo, hi);
+  for (It i = lo + 1; i < hi; ++i)
+    for (It j = i; j > lo && *j < *(j - 1); --j) std::iter_swap(j, j - 1);
+}
+
 }  // namespace
 
 void weld_by_position(const std::vector<Vec3>& positions, std::vector<uint32_t>& remap, std::vector<Vec3>& unique) {
@@ -68,7 +76,7 @@ EdgeUse edge_use(size_t vertex_count, const std::vector<std::array<uint32_t, 3>>
   for (const auto& t : triangles)
     for (int k = 0; k < 3; ++k) head[fill[t[k]]++] = t[(k + 1) % 3];
   // Each bucket sorted: the uses of a -> b are a run; those of b -> a a binary search away.
-  for (size_t v = 0; v < vertex_count; ++v) std::sort(head.begin() + start[v], head.begin() + start[v + 1]);
+  for (size_t v = 0; v < vertex_count; ++v) sort_small(head.begin() + start[v], head.begin() + start[v + 1]);
   auto uses = [&](uint32_t a, uint32_t b) {
     auto lo = head.begin() + start[a], hi = head.begin() + start[a + 1];
     auto range = std::equal_range(lo, hi, b);
@@ -92,7 +100,7 @@ EdgeUse edge_use(size_t vertex_count, const std::vector<std::array<uint32_t, 3>>
   std::vector<std::array<uint32_t, 3>> sorted(triangles.size());
   for (size_t t = 0; t < triangles.size(); ++t) {
     sorted[t] = triangles[t];
-    std::sort(sorted[t].begin(), sorted[t].end());
+    sort_small(sorted[t].begin(), sorted[t].end());
     ++tstart[sorted[t][0] + 1];
   }
   for (size_t v = 0; v < vertex_count; ++v) tstart[v + 1] += tstart[v];
@@ -100,7 +108,7 @@ EdgeUse edge_use(size_t vertex_count, const std::vector<std::array<uint32_t, 3>>
   std::vector<uint64_t> rest(triangles.size());  // the two larger corners
   for (const auto& s : sorted) rest[tfill[s[0]]++] = (static_cast<uint64_t>(s[1]) << 32) | s[2];
   for (size_t v = 0; v < vertex_count; ++v) {
-    std::sort(rest.begin() + tstart[v], rest.begin() + tstart[v + 1]);
+    sort_small(rest.begin() + tstart[v], rest.begin() + tstart[v + 1]);
     for (uint32_t i = tstart[v] + 1; i < tstart[v + 1]; ++i) r.duplicate_triangles += rest[i] == rest[i - 1];
   }
   return r;
