@@ -1,4 +1,4 @@
-// The one-pass split of fracture (docs/fracture.md, "The split"): the target is
+// The one-pass split of fracture (docs/fracture.md, "Method"): the target is
 // cut once against the pattern's walls, each shared wall taken once, and the
 // cells are read off the pattern instead of being found by point-in-volume
 // tests.
@@ -39,12 +39,11 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
-#include <memory>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <numeric>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "crackkit/fracture_split.hpp"
