@@ -1,7 +1,9 @@
-// The geometric core of fracture: split the target by each crack volume and
-// pick the parts (report §4.5 "clipping", done with CGAL's corefinement so
-// every case of the report's Clip1/Clip2/Clip3 — one, two or three corners
-// inside, edges crossing several walls — is handled by exact predicates).
+// The reference split (FractureOptions::Split::Corefine), which the one-pass
+// split (split.cpp) replaced and is tested against: split the target by each
+// crack volume and pick the parts (report §4.5 "clipping", done with CGAL's
+// corefinement so every case of the report's Clip1/Clip2/Clip3 — one, two or
+// three corners inside, edges crossing several walls — is handled by exact
+// predicates). Also the self-intersection diagnosis the one pass asks for.
 //
 // Why not CGAL's corefine_and_compute_intersection on the whole target per
 // volume (the naive baseline, naive_cgal.cpp)? Its cost is O(n) per volume
