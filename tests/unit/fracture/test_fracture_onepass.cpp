@@ -274,17 +274,24 @@ TEST(FractureOnePass, FineCoarseAndSliverTargets) {
     }
 }
 
-// The result does not depend on anything but the inputs.
+// The result does not depend on anything but the inputs: not on the run, not
+// on the number of worker threads.
 TEST(FractureOnePass, SameInputsSameBits) {
   Mesh m = read_mesh(mesh_path("cup"));
   Pattern pat = patterns()[1];
   Shot s{{0.1, 0.3, 0.2}, 33, 1.3};
-  FractureResult a = shoot(m, pat, s), b = shoot(m, pat, s);
+  FractureOptions one, four;
+  one.threads = 1;
+  four.threads = 4;
+  FractureResult a = shoot(m, pat, s, one), b = shoot(m, pat, s, four);
   ASSERT_EQ(a.pieces.size(), b.pieces.size());
   for (size_t i = 0; i < a.pieces.size(); ++i) {
     ASSERT_EQ(a.pieces[i].mesh.positions.size(), b.pieces[i].mesh.positions.size());
     EXPECT_EQ(0, std::memcmp(a.pieces[i].mesh.positions.data(), b.pieces[i].mesh.positions.data(),
                              a.pieces[i].mesh.positions.size() * sizeof(Vec3)));
     EXPECT_EQ(a.pieces[i].mesh.triangles, b.pieces[i].mesh.triangles);
+    EXPECT_EQ(a.pieces[i].volume, b.pieces[i].volume);
   }
+  ASSERT_EQ(a.adjacency.size(), b.adjacency.size());
+  for (size_t i = 0; i < a.adjacency.size(); ++i) EXPECT_EQ(a.adjacency[i].area, b.adjacency[i].area);
 }
