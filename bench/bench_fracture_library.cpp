@@ -609,7 +609,7 @@ int main(int argc, char** argv) {
   }
 
   // ---- the CLI: fracture on a 74,420-triangle icosphere
-  double cli_ms = -1;
+  double cli_ms = -1, startup_ms = -1;
   const bool cli_ran = env_num("CRACKKIT_BENCH_CLI", 1) != 0;
   if (cli_ran) {
     fs::create_directories(outdir + "/cli");
@@ -635,6 +635,15 @@ int main(int argc, char** argv) {
       ms.push_back(t);
       worst_peak = std::max(worst_peak, peak);
     }
+    // The tool's start-up alone (dynamic loading, static initialisation): --version.
+    std::vector<double> up;
+    for (int k = 0; k < reps; ++k) {
+      long pk = 0;
+      std::string e2;
+      double t = run_tool({fracture_tool, "--version"}, &pk, &e2);
+      if (t >= 0) up.push_back(t);
+    }
+    startup_ms = median(up);
     std::string used = "?";
     size_t pieces = 0;
     try {
@@ -651,9 +660,36 @@ int main(int argc, char** argv) {
       std::printf("  FAILED: %s\n", err.c_str());
     } else {
       cli_ms = median(ms);
-      std::printf("  wall %.1f ms (median of %zu runs: read, place, fracture, write GLB + manifest), peak RSS %.1f MB, "
+      std::printf("  wall %.1f ms (median of %zu runs: start, read, place, fracture, write GLB + manifest), peak RSS %.1f MB, "
                   "%zu pieces, entry %s\n",
                   cli_ms, ms.size(), worst_peak / 1024.0, pieces, used.c_str());
+      if (startup_ms >= 0)
+        std::printf("  start-up alone (fracture --version, median of %zu): %.1f ms; the rest: %.1f ms\n", up.size(),
+                    startup_ms, cli_ms - startup_ms);
+      // The same job in process (run_fracture: the tool minus its start-up), and its read alone.
+      try {
+        FractureJob job;
+        job.target = obj;
+        job.library = lib_path;
+        job.ray = std::array<double, 6>{0.05, 3, 0.03, 0, -1, 0};
+        job.options.texture = tex;
+        job.options.material = mat;
+        job.output = outdir + "/cli/pieces_inprocess.glb";
+        job.manifest = outdir + "/cli/pieces_inprocess.json";
+        std::vector<double> whole, rd;
+        for (int k = 0; k < reps; ++k) {
+          auto t0 = Clock::now();
+          Mesh m = read_mesh(obj);
+          rd.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+          t0 = Clock::now();
+          run_fracture(job, [](const std::string&) {});
+          whole.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        }
+        std::printf("  in process: run_fracture %.1f ms (median of %zu), of which reading the OBJ alone %.1f ms\n",
+                    median(whole), whole.size(), median(rd));
+      } catch (const std::exception& ex) {
+        std::printf("  in process: run_fracture failed: %s\n", ex.what());
+      }
     }
   }
 
@@ -697,7 +733,9 @@ int main(int argc, char** argv) {
     Worst w;
     w.any = cli_ran, w.failed = cli_ran && cli_ms < 0, w.v = cli_ms;
     targets.push_back({"75k-triangle mesh via the CLI (fracture wall, 74,420-triangle icosphere)",
-                       measured_of(w, fmt("%.1f ms", cli_ms)), fmt("%.0f ms", kLimitCliMs), verdict_of(w, cli_ms <= kLimitCliMs)});
+                       measured_of(w, fmt("%.1f ms wall", cli_ms) +
+                                          (startup_ms >= 0 ? fmt(" (start-up alone %.1f ms)", startup_ms) : std::string())),
+                       fmt("%.0f ms", kLimitCliMs), verdict_of(w, cli_ms <= kLimitCliMs)});
   }
   {
     Worst w;
