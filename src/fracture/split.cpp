@@ -782,9 +782,8 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     for (uint32_t t = 0; t < target.tris.size(); ++t) {
       if (touched[t]) continue;
       uint32_t r = comp.find(t);
-      if (root_label[r] != INT32_MIN) continue;
       for (uint32_t v : target.tris[t])
-        if (vlabel[v] != INT32_MIN) root_label[r] = vlabel[v];
+        if (vlabel[v] != INT32_MIN) set_corner(root_label, r, vlabel[v]);  // one cell per component
     }
     for (uint32_t t = 0; t < target.tris.size(); ++t) {
       if (touched[t]) continue;
@@ -806,9 +805,8 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     for (uint32_t w = 0; w < W.tris.size(); ++w) {
       if (wall_touched[w]) continue;
       uint32_t r = comp.find(w);
-      if (root_label[r] != INT32_MIN) continue;
       for (uint32_t v : W.tris[w])
-        if (wlabel[v] != INT32_MIN) root_label[r] = wlabel[v];
+        if (wlabel[v] != INT32_MIN) set_corner(root_label, r, wlabel[v]);  // one side per component
     }
     for (uint32_t w = 0; w < W.tris.size(); ++w) {
       if (wall_touched[w]) continue;
