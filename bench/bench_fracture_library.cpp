@@ -17,10 +17,13 @@
 // hit + place and of fracture() (median wall of the repetitions, and CPU),
 // every field of FractureStats (whatever fields it has), peak RSS, the naive
 // per-volume baseline (fracture_naive_volumes) in the same process, as a ratio.
-// Then the fitted exponent per entry, and a CLI run: the `fracture` tool's
-// wall time on a 74,420-triangle icosphere written as OBJ.
+// On the 20k and 100k icospheres also fracture()'s reference split
+// (Split::Corefine) where the API has one. Then the fitted exponent per entry,
+// and a CLI run: the `fracture` tool's wall time on a 74,420-triangle
+// icosphere written as OBJ, with its start-up alone and the job in process.
 // Last, one line per target of issue 11 ("target ...: measured X, limit Y:
-// PASS/MISS"); a miss is reported, never an exit status.
+// PASS/MISS", plus two "[part 1]" lines); a miss is reported, never an exit
+// status.
 //
 // Environment (all optional):
 //   CRACKKIT_BENCH_LIBRARY   library.json (default $CRACKKIT_BENCH_OUT/lib/library.json)
@@ -58,7 +61,6 @@
 #include <fstream>
 #include <map>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -81,9 +83,9 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// The sample: one entry per material, on four textures, from the lightest
-// pattern to the heaviest, and the library's one 32-volume entry (glassy c)
-// for the naive-baseline target (100k x 32).
+// The sample (docs/bench.md): one entry per material, on four textures, light
+// to heavy patterns, and the library's one 32-volume entry (glassy c) for the
+// naive-baseline target (100k x 32).
 const char* const kSample[] = {"glassy/glass/c", "plate/glass/c", "radial/ceramic/q1", "fig35/stone/q2",
                                "fig35/wood/q1"};
 
