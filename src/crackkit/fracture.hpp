@@ -195,7 +195,9 @@ struct FractureStats {
   size_t target_triangles = 0, output_triangles = 0;
   size_t volumes_hit = 0;         // pattern volumes that cut the target
   size_t wall_triangles = 0;      // distinct wall triangles of the placed pattern
-  size_t cut_target = 0, cut_walls = 0, new_points = 0;  // one-pass split: re-triangulated triangles, crossing points
+  // One-pass split: target x wall pairs whose boxes meet, segments, crossing
+  // points, re-triangulated target and wall triangles.
+  size_t pairs = 0, segments = 0, new_points = 0, cut_target = 0, cut_walls = 0;
   int nudges = 0;                 // times the pattern was moved off a special position (docs/fracture.md)
   double seconds_split = 0, seconds_total = 0;
   double seconds_prepare = 0;     // FractureTarget (0 when the caller prepared it)

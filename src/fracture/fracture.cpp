@@ -823,7 +823,8 @@ FractureResult fracture(const FractureTarget& prepared, const Pattern& pattern, 
       st.seconds_split = secs_since(ts);
       st.seconds_select = tm.select, st.seconds_intersect = tm.intersect, st.seconds_triangulate = tm.triangulate;
       st.seconds_label = tm.label, st.seconds_assemble = tm.assemble;
-      st.cut_target = ct.cut_target, st.cut_walls = ct.cut_walls, st.new_points = ct.new_points;
+      st.pairs = ct.pairs, st.segments = ct.segments, st.new_points = ct.new_points;
+      st.cut_target = ct.cut_target, st.cut_walls = ct.cut_walls;
     }
     auto tpc = Clock::now();
     size_t hit = 0;
