@@ -5,7 +5,7 @@ set -euo pipefail
 pkgs=(cmake ninja-build g++ pkg-config
   libopenimageio-dev openimageio-tools libopencv-core-dev
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-  libopenmesh-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libopenmesh-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libjpeg62-turbo-dev
   libglfw3-dev libgl-dev libglew-dev xvfb xauth mesa-utils libosmesa6-dev
   libcli11-dev libgtest-dev libbenchmark-dev
   libimgui-dev)

@@ -18,9 +18,23 @@ function(crackkit_component name)
 endfunction()
 
 # core: errors, files, JSON, RNG, CLI, images, meshes and their IO, drawing.
-crackkit_component(core nlohmann_json::nlohmann_json CLI11::CLI11 OpenImageIO::OpenImageIO
-  OpenMeshCore TinyGLTF::TinyGLTF Threads::Threads)
+# Images: stb_image/stb_image_write built in; OpenImageIO only in the module
+# below, which core loads with dlopen() when a file needs it (docs/formats.md).
+crackkit_component(core nlohmann_json::nlohmann_json CLI11::CLI11
+  OpenMeshCore TinyGLTF::TinyGLTF Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(crackkit_core PUBLIC _USE_MATH_DEFINES)
+target_compile_definitions(crackkit_core PRIVATE
+  CRACKKIT_OIIO_MODULE_INSTALLED="${CMAKE_INSTALL_PREFIX}/lib/crackkit")
+# The OpenImageIO module: build/lib/crackkit/ beside build/bin/ (and
+# PREFIX/lib/crackkit/ when installed), found relative to the tool.
+add_library(crackkit_oiio MODULE imageio/oiio_module.cpp)
+target_include_directories(crackkit_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crackkit_oiio PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(crackkit_oiio PROPERTIES PREFIX "lib" OUTPUT_NAME crackkit_oiio
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/crackkit)
+install(TARGETS crackkit_oiio LIBRARY DESTINATION lib/crackkit)
+# Every tool that reads images needs the module built beside it.
+add_dependencies(crackkit_core crackkit_oiio)
 # grow: crackgrow + cracklayer.
 crackkit_component(grow crackkit_core)
 # cells: enclose, volumize (CGAL arrangements), mesh (CGAL CDT), library.

@@ -13,5 +13,7 @@ crackkit_tool(crackvolumize crackkit_cells)
 crackkit_tool(crackmesh crackkit_cells)
 crackkit_tool(fracture crackkit_fracture)
 crackkit_tool(crackdiff crackkit_core)
-crackkit_tool(crackdata crackkit_core)
+# crackdata writes the bundled 8/16-bit textures through OpenImageIO itself
+# (not a pipeline stage: its start-up cost is paid once per data refresh).
+crackkit_tool(crackdata crackkit_core OpenImageIO::OpenImageIO)
 add_subdirectory(crackview)

@@ -1,19 +1,47 @@
+// Images: strength textures in, debug pictures out.
+//
+// Reading: the common formats (8/16-bit PNG, 24-bit BMP and TGA, 8-bit grey
+// TGA, Radiance HDR) are decoded by stb_image, in the tool itself, and JPEG by
+// libjpeg (dlopen'ed, jpeg_io.cpp: OpenImageIO's own decoder); any other
+// file (TIFF, EXR, palette or tRNS PNGs, anything these refuse) goes to
+// the OpenImageIO module (src/imageio/, libcrackkit_oiio.so), loaded with
+// dlopen() on first need. Linking OpenImageIO into every tool cost each start
+// ~0.19 s and ~128 MB (261 shared libraries). Both paths give the same floats:
+// stb_image's 8/16-bit samples are converted as OpenImageIO converts them
+// (times 1/255 or 1/65535 in float), and a colour channel of an image with
+// alpha (which OpenImageIO premultiplies) is always read by the module; the
+// test tests/unit/core/test_image_paths.cpp compares the two for every bundled
+// texture and generated 8/16-bit/float files.
+//
+// Mip levels: OpenImageIO's box-filtered resize for an exact halving (even
+// width and height) is the mean of each 2x2 block, computed here in the same
+// float order; any other level is resized by the module.
+//
+// Writing: PNG (also BMP, TGA, JPEG by extension) through stb_image_write.
 #include "crackkit/image.hpp"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <mutex>
 
 #include "crackkit/error.hpp"
 #include "crackkit/files.hpp"
+#include "crackkit/imageio_module.h"
 #include "crackkit/json.hpp"
+#include "jpeg_io.hpp"
+#include "stb_io.hpp"
+
+#ifndef CRACKKIT_OIIO_MODULE_INSTALLED
+#define CRACKKIT_OIIO_MODULE_INSTALLED ""
+#endif
 
 namespace crackkit {
 
@@ -46,6 +74,220 @@ class StderrMute {
  private:
   int saved_;
 };
+
+// ---------------------------------------------------------------------------
+// The OpenImageIO module, loaded once, on first need.
+struct OiioModule {
+  decltype(&crackkit_oiio_read) read = nullptr;
+  decltype(&crackkit_oiio_free) free = nullptr;
+  decltype(&crackkit_oiio_resize_box) resize_box = nullptr;
+  std::string error;  // why it could not be loaded ("" when loaded)
+};
+
+std::string exe_dir() {
+  char buf[4096];
+  ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return "";
+  std::string p(buf, static_cast<size_t>(n));
+  size_t slash = p.rfind('/');
+  return slash == std::string::npos ? "" : p.substr(0, slash);
+}
+
+const OiioModule& oiio_module() {
+  static OiioModule m;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    constexpr const char* kName = "libcrackkit_oiio.so";
+    std::vector<std::string> tries;
+    if (const char* env = std::getenv("CRACKKIT_OIIO_MODULE"); env && *env) {
+      tries.push_back(env);
+    } else {
+      std::string dir = exe_dir();
+      // build/bin/tool -> build/lib/crackkit/; PREFIX/bin/tool -> PREFIX/lib/crackkit/
+      if (!dir.empty()) tries.push_back(dir + "/../lib/crackkit/" + kName);
+      if (*CRACKKIT_OIIO_MODULE_INSTALLED) tries.push_back(std::string(CRACKKIT_OIIO_MODULE_INSTALLED) + "/" + kName);
+    }
+    std::string first_error;
+    for (const std::string& path : tries) {
+      if (::access(path.c_str(), F_OK) != 0 && !first_error.empty()) continue;
+      void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (!h) {
+        if (first_error.empty()) first_error = one_line(::dlerror());
+        continue;
+      }
+      auto abi = reinterpret_cast<decltype(&crackkit_oiio_abi)>(::dlsym(h, "crackkit_oiio_abi"));
+      m.read = reinterpret_cast<decltype(m.read)>(::dlsym(h, "crackkit_oiio_read"));
+      m.free = reinterpret_cast<decltype(m.free)>(::dlsym(h, "crackkit_oiio_free"));
+      m.resize_box = reinterpret_cast<decltype(m.resize_box)>(::dlsym(h, "crackkit_oiio_resize_box"));
+      if (!abi || abi() != CRACKKIT_OIIO_ABI || !m.read || !m.free || !m.resize_box) {
+        m.read = nullptr;
+        first_error = path + ": not a crackkit OpenImageIO module of this version";
+        continue;
+      }
+      m.error.clear();
+      return;
+    }
+    m.error = first_error.empty() ? std::string(kName) + " not found" : first_error;
+  });
+  return m;
+}
+
+const OiioModule& need_oiio(const std::string& file, const char* what) {
+  const OiioModule& m = oiio_module();
+  if (!m.read)
+    fail_input(file, std::string(what) + " needs crackkit's OpenImageIO module, which cannot be loaded (" + m.error +
+                         "; set CRACKKIT_OIIO_MODULE to its path)");
+  return m;
+}
+
+// ---------------------------------------------------------------------------
+// A decoded image, float samples as OpenImageIO's read_image(FLOAT) gives them.
+struct Decoded {
+  int width = 0, height = 0, nchannels = 0, alpha = -1;
+  std::vector<float> px;
+};
+
+uint32_t be32(const unsigned char* p) {
+  return (uint32_t(p[0]) << 24) | (uint32_t(p[1]) << 16) | (uint32_t(p[2]) << 8) | uint32_t(p[3]);
+}
+
+enum class Light { none, png8, png16, jpeg, bmp, tga, hdr };
+
+// Which files the stb_image path takes: those whose decoding is known to give
+// OpenImageIO's samples and channels (tests/unit/core/test_image_paths.cpp).
+// Anything else, including malformed files, goes to OpenImageIO, so its
+// messages stay those of the format's own library.
+Light light_kind(const std::string& path, const std::string& b, int* channels) {
+  const auto* u = reinterpret_cast<const unsigned char*>(b.data());
+  size_t n = b.size();
+  if (n >= 33 && std::memcmp(u, "\x89PNG\r\n\x1a\n", 8) == 0 && std::memcmp(u + 12, "IHDR", 4) == 0) {
+    uint32_t w = be32(u + 16), h = be32(u + 20);
+    int depth = u[24], type = u[25];
+    if (w < 2 || h < 2 || w > (1u << 24) || h > (1u << 24) || (depth != 8 && depth != 16)) return Light::none;
+    if (type == 0) *channels = 1;
+    else if (type == 2) *channels = 3;
+    else if (type == 4) *channels = 2;
+    else if (type == 6) *channels = 4;
+    else return Light::none;  // palette
+    // A tRNS chunk (before the first IDAT) adds an alpha channel: left to OIIO.
+    for (size_t p = 8; p + 8 <= n;) {
+      uint32_t len = be32(u + p);
+      if (std::memcmp(u + p + 4, "IDAT", 4) == 0) break;
+      if (std::memcmp(u + p + 4, "tRNS", 4) == 0) return Light::none;
+      if (len > n) return Light::none;
+      p += 12 + static_cast<size_t>(len);
+    }
+    return depth == 8 ? Light::png8 : Light::png16;
+  }
+  // JPEG: decoded by libjpeg itself (jpeg_io.cpp), not by stb_image, whose
+  // IDCT and chroma upsampling differ from libjpeg's by one level on some pixels.
+  if (n >= 4 && u[0] == 0xFF && u[1] == 0xD8 && u[2] == 0xFF) return Light::jpeg;
+  if (n >= 54 && u[0] == 'B' && u[1] == 'M') {
+    uint32_t dib = u[14] | (u[15] << 8) | (u[16] << 16) | (uint32_t(u[17]) << 24);
+    int bpp = u[28] | (u[29] << 8);
+    uint32_t compression = u[30] | (u[31] << 8) | (u[32] << 16) | (uint32_t(u[33]) << 24);
+    if (dib != 40 || bpp != 24 || compression != 0) return Light::none;
+    *channels = 3;
+    return Light::bmp;
+  }
+  if (n >= 11 && (std::memcmp(u, "#?RADIANCE", 10) == 0 || std::memcmp(u, "#?RGBE", 6) == 0)) {
+    if (b.find("FORMAT=32-bit_rle_rgbe") == std::string::npos) return Light::none;
+    *channels = 3;
+    return Light::hdr;
+  }
+  if (n >= 18 && extension_lower(path) == "tga") {
+    int id_len = u[0], cmap = u[1], type = u[2], bpp = u[16], desc = u[17];
+    (void)id_len;
+    // Uncompressed or RLE true-colour 24-bit, or 8-bit grey; no alpha bits.
+    if (cmap != 0 || (desc & 0x0F) != 0) return Light::none;
+    if ((type == 2 || type == 10) && bpp == 24) *channels = 3;
+    else if ((type == 3 || type == 11) && bpp == 8) *channels = 1;
+    else return Light::none;
+    return Light::tga;
+  }
+  return Light::none;
+}
+
+// Decodes with stb_image; false when stb_image refuses the file or gives a
+// shape other than the header's (then OpenImageIO decides).
+bool decode_light(Light kind, int channels, const std::string& b, Decoded* d) {
+  const auto* u = reinterpret_cast<const unsigned char*>(b.data());
+  int len = static_cast<int>(std::min<size_t>(b.size(), INT32_MAX));
+  int w = 0, h = 0, comp = 0;
+  size_t count = 0;
+  if (kind == Light::jpeg) {
+    if (!jpeg_io::decode(b, &w, &h, &comp, &d->px) || w < 2 || h < 2) return false;
+  } else if (kind == Light::png16) {
+    std::unique_ptr<uint16_t, void (*)(void*)> p(stbi_load_16_from_memory(u, len, &w, &h, &comp, 0), stbi_image_free);
+    if (!p || comp != channels || w < 2 || h < 2) return false;
+    count = size_t(w) * h * comp;
+    d->px.resize(count);
+    const float scale = 1.0f / 65535.0f;
+    for (size_t i = 0; i < count; ++i) d->px[i] = static_cast<float>(p.get()[i]) * scale;
+  } else if (kind == Light::hdr) {
+    std::unique_ptr<float, void (*)(void*)> p(stbi_loadf_from_memory(u, len, &w, &h, &comp, 0), stbi_image_free);
+    if (!p || comp != channels || w < 2 || h < 2) return false;
+    count = size_t(w) * h * comp;
+    d->px.assign(p.get(), p.get() + count);
+  } else {
+    std::unique_ptr<unsigned char, void (*)(void*)> p(stbi_load_from_memory(u, len, &w, &h, &comp, 0), stbi_image_free);
+    if (!p || comp != channels || w < 2 || h < 2) return false;
+    count = size_t(w) * h * comp;
+    d->px.resize(count);
+    const float scale = 1.0f / 255.0f;
+    for (size_t i = 0; i < count; ++i) d->px[i] = static_cast<float>(p.get()[i]) * scale;
+  }
+  d->width = w;
+  d->height = h;
+  d->nchannels = comp;
+  d->alpha = (kind == Light::png8 || kind == Light::png16) && (comp == 2 || comp == 4) ? comp - 1 : -1;
+  return true;
+}
+
+// Which reader a tool uses: CRACKKIT_IMAGE_READER=oiio forces the module,
+// =light forbids it (for tests and benchmarks); otherwise automatic.
+ImageReader reader_from_env(ImageReader r) {
+  if (r != ImageReader::automatic) return r;
+  const char* e = std::getenv("CRACKKIT_IMAGE_READER");
+  if (!e || !*e) return r;
+  if (std::strcmp(e, "oiio") == 0) return ImageReader::oiio;
+  if (std::strcmp(e, "light") == 0) return ImageReader::light;
+  return r;
+}
+
+bool wants_colour(const std::string& mode, int alpha) {
+  if (mode == "auto") return alpha < 0;
+  if (mode == "alpha") return false;
+  if (mode == "luma") return true;
+  char* end = nullptr;
+  long c = std::strtol(mode.c_str(), &end, 10);
+  return mode.empty() || *end || c != alpha;
+}
+
+void decode_oiio(const std::string& path, const std::string& bytes, Decoded* d) {
+  const OiioModule& m = need_oiio(display_name(path), "reading this image");
+  crackkit_oiio_image img;
+  char err[2048] = {0};
+  int rc;
+  {
+    StderrMute mute;
+    rc = m.read(path.c_str(), bytes.data(), bytes.size(), &img, err, sizeof err);
+  }
+  if (rc == CRACKKIT_OIIO_CANNOT_OPEN) {
+    std::string e = one_line(err);
+    fail_input(display_name(path), "not an image OpenImageIO can read" + (e.empty() ? "" : " (" + e + ")"));
+  }
+  if (img.width < 2 || img.height < 2)
+    fail_input(display_name(path), "image is " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                                       ", need at least 2x2");
+  if (rc != CRACKKIT_OIIO_OK) fail_input(display_name(path), "cannot decode image (" + one_line(err) + ")");
+  std::unique_ptr<float, void (*)(float*)> px(img.pixels, m.free);
+  d->width = img.width;
+  d->height = img.height;
+  d->nchannels = img.nchannels;
+  d->alpha = img.alpha_channel;
+  d->px.assign(px.get(), px.get() + size_t(img.width) * img.height * img.nchannels);
+}
 }  // namespace
 
 float Grey::bilinear(double x, double y) const {
@@ -59,31 +301,31 @@ float Grey::bilinear(double x, double y) const {
   return static_cast<float>(top * (1 - fy) + bot * fy);
 }
 
-StrengthTexture read_strength_texture(const std::string& path, const std::string& channel, bool invert) {
+
+StrengthTexture read_strength_texture(const std::string& path, const std::string& channel, bool invert,
+                                      ImageReader reader) {
+  reader = reader_from_env(reader);
   StrengthTexture t;
   t.path = path;
   std::string bytes = read_file(path);  // also gives the unreadable-file message
   t.sha256 = sha256_hex(bytes);
-  OIIO::Filesystem::IOMemReader mem(bytes.data(), bytes.size());
-  OIIO::ImageSpec config;
-  void* ptr = &mem;
-  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &ptr);
-  StderrMute mute;
-  auto in = OIIO::ImageInput::open(path, &config);
-  if (!in) {
-    std::string err = one_line(OIIO::geterror());
-    fail_input(display_name(path), "not an image OpenImageIO can read" + (err.empty() ? "" : " (" + err + ")"));
+  Decoded d;
+  bool light = false;
+  if (reader != ImageReader::oiio) {
+    int channels = 0;
+    Light kind = light_kind(path, bytes, &channels);
+    // OpenImageIO premultiplies the colour of an image with alpha: a colour
+    // channel of such an image is read by the module.
+    bool premultiplied = (channels == 2 || channels == 4) && wants_colour(channel, channels - 1);
+    if (kind != Light::none && !premultiplied) light = decode_light(kind, channels, bytes, &d);
+    if (!light && reader == ImageReader::light)
+      fail_input(display_name(path), "not an image the built-in (stb_image) reader takes");
   }
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width < 2 || spec.height < 2)
-    fail_input(display_name(path), "image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                                       ", need at least 2x2");
-  int nc = spec.nchannels;
-  std::vector<float> all(static_cast<size_t>(spec.width) * spec.height * nc);
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, all.data()))
-    fail_input(display_name(path), "cannot decode image (" + one_line(in->geterror()) + ")");
+  if (!light) decode_oiio(path, bytes, &d);
+  const int nc = d.nchannels;
+  const std::vector<float>& all = d.px;
   t.source_channels = nc;
-  int alpha = spec.alpha_channel;
+  int alpha = d.alpha;
   if (alpha < 0 && (nc == 2 || nc == 4)) alpha = nc - 1;
   std::string mode = channel;
   if (mode == "auto") mode = alpha >= 0 ? "alpha" : "luma";
@@ -99,9 +341,9 @@ StrengthTexture read_strength_texture(const std::string& path, const std::string
     pick = static_cast<int>(c);
   }
   t.channel_used = mode;
-  t.image.width = spec.width;
-  t.image.height = spec.height;
-  t.image.v.resize(static_cast<size_t>(spec.width) * spec.height);
+  t.image.width = d.width;
+  t.image.height = d.height;
+  t.image.v.resize(static_cast<size_t>(d.width) * d.height);
   int colour = (alpha >= 0) ? nc - 1 : nc;  // colour channels before alpha
   for (size_t i = 0; i < t.image.v.size(); ++i) {
     const float* p = &all[i * nc];
@@ -120,21 +362,54 @@ StrengthTexture read_strength_texture(const std::string& path, const std::string
   return t;
 }
 
-std::vector<Grey> mip_chain(const Grey& base, int max_levels) {
+namespace {
+// OpenImageIO's box resize of an exact halving: each output pixel is its 2x2
+// block with weight 1/2 x 1/2, summed in row order in float.
+Grey halve(const Grey& prev) {
+  Grey g;
+  g.width = prev.width / 2;
+  g.height = prev.height / 2;
+  g.v.resize(static_cast<size_t>(g.width) * g.height);
+  for (int y = 0; y < g.height; ++y) {
+    const float* r0 = &prev.v[static_cast<size_t>(2 * y) * prev.width];
+    const float* r1 = r0 + prev.width;
+    float* o = &g.v[static_cast<size_t>(y) * g.width];
+    for (int x = 0; x < g.width; ++x) {
+      volatile float s = r0[2 * x] * 0.25f;  // no contraction into FMA or reassociation
+      s = s + r0[2 * x + 1] * 0.25f;
+      s = s + r1[2 * x] * 0.25f;
+      s = s + r1[2 * x + 1] * 0.25f;
+      o[x] = s;
+    }
+  }
+  return g;
+}
+}  // namespace
+
+std::vector<Grey> mip_chain(const Grey& base, int max_levels, ImageReader reader) {
+  reader = reader_from_env(reader);
   std::vector<Grey> out{base};
   while (static_cast<int>(out.size()) < max_levels) {
     const Grey& prev = out.back();
     if (prev.width <= 1 && prev.height <= 1) break;
     int w = std::max(1, prev.width / 2), h = std::max(1, prev.height / 2);
-    OIIO::ImageSpec s(prev.width, prev.height, 1, OIIO::TypeDesc::FLOAT);
-    OIIO::ImageBuf src(s, const_cast<float*>(prev.v.data()));
-    OIIO::ImageBuf dst(OIIO::ImageSpec(w, h, 1, OIIO::TypeDesc::FLOAT));
-    OIIO::ImageBufAlgo::resize(dst, src, "box", 0.0f, OIIO::ROI(0, w, 0, h, 0, 1, 0, 1));
+    bool exact_half = prev.width % 2 == 0 && prev.height % 2 == 0;
+    if (reader != ImageReader::oiio && exact_half) {
+      out.push_back(halve(prev));
+      continue;
+    }
+    if (reader == ImageReader::light)
+      fail_input("mip level " + std::to_string(out.size()), "not an exact halving of " + std::to_string(prev.width) +
+                                                                "x" + std::to_string(prev.height));
+    const OiioModule& m = need_oiio("mip level " + std::to_string(out.size()) + " of a " +
+                                        std::to_string(base.width) + "x" + std::to_string(base.height) + " texture",
+                                    "a mip level that is not an exact halving");
     Grey g;
     g.width = w;
     g.height = h;
     g.v.resize(static_cast<size_t>(w) * h);
-    dst.get_pixels(OIIO::ROI(0, w, 0, h, 0, 1, 0, 1), OIIO::TypeDesc::FLOAT, g.v.data());
+    if (m.resize_box(prev.v.data(), prev.width, prev.height, g.v.data(), w, h) != CRACKKIT_OIIO_OK)
+      fail_input("mip level " + std::to_string(out.size()), "OpenImageIO cannot resize it");
     out.push_back(std::move(g));
   }
   return out;
@@ -217,22 +492,20 @@ void Canvas::fill_polygon(const std::vector<std::array<double, 2>>& pts, std::ar
   }
 }
 
+
 void check_image_output(const std::string& path) {
   check_output_path(path);
-  if (!OIIO::ImageOutput::create(path)) fail_write(path, "cannot write an image of this type (use .png)");
+  if (!stb_io::writable_type(path)) fail_write(path, "cannot write an image of this type (use .png)");
 }
 
 void Canvas::save_png(const std::string& path) const {
-  AtomicOutput out(path);
-  auto o = OIIO::ImageOutput::create(path);
-  if (!o) fail_write(path, "cannot write an image of this type (use .png)");
-  OIIO::ImageSpec spec(w_, h_, 3, OIIO::TypeDesc::UINT8);
+  if (!stb_io::writable_type(path)) fail_write(path, "cannot write an image of this type (use .png)");
   std::vector<unsigned char> bytes(px_.size());
   for (size_t i = 0; i < px_.size(); ++i)
     bytes[i] = static_cast<unsigned char>(std::lround(std::clamp(px_[i], 0.0f, 1.0f) * 255.0f));
-  if (!o->open(out.temp_path(), spec) || !o->write_image(OIIO::TypeDesc::UINT8, bytes.data()) || !o->close())
-    fail_write(path, "cannot write image (" + one_line(o->geterror()) + ")");
-  out.commit();
+  std::string file;
+  if (!stb_io::encode(path, w_, h_, 3, bytes.data(), &file)) fail_write(path, "cannot encode image");
+  write_file_atomic(path, file);
 }
 
 std::array<float, 3> palette(int i) {

@@ -1,4 +1,7 @@
-// Images through OpenImageIO: strength textures in, debug pictures out.
+// Images: strength textures in, debug pictures out. The common formats are
+// read by the built-in stb_image path, the rest by OpenImageIO, loaded at run
+// time as a module (libcrackkit_oiio.so) only when a file needs it; both give
+// the same samples (src/core/image.cpp, docs/formats.md).
 #pragma once
 #include <array>
 #include <string>
@@ -6,7 +9,13 @@
 
 namespace crackkit {
 
-// One float channel, row 0 = the image's top row as OpenImageIO reads it.
+// Which reader decodes a texture: automatic (the built-in one when it takes
+// the file, else OpenImageIO), or one forced (for tests: `light` refuses what
+// the built-in reader does not take). The environment variable
+// CRACKKIT_IMAGE_READER=oiio|light forces one for a whole tool run.
+enum class ImageReader { automatic, light, oiio };
+
+// One float channel, row 0 = the image's top row.
 struct Grey {
   int width = 0, height = 0;
   std::vector<float> v;
@@ -28,16 +37,21 @@ struct StrengthTexture {
 
 // Throws Error(BadInput, path, ...) for unreadable files, non-images and images
 // smaller than 2x2.
+// A file the built-in reader does not take needs the OpenImageIO module; when
+// it cannot be loaded that is one Error(BadInput) naming the file.
 StrengthTexture read_strength_texture(const std::string& path, const std::string& channel = "auto",
-                                      bool invert = false);
+                                      bool invert = false, ImageReader reader = ImageReader::automatic);
 
-// Mip chain by 2x2 box filtering (OpenImageIO ImageBufAlgo::resize with a box
-// filter); level 0 is the input; stops at 1x1 or at `max_levels`.
-std::vector<Grey> mip_chain(const Grey& base, int max_levels);
+// Mip chain by box filtering, as OpenImageIO's ImageBufAlgo::resize with a box
+// filter gives it: an exact halving (even width and height) is computed here,
+// in the same float order; any other level by the OpenImageIO module. Level 0
+// is the input; stops at 1x1 or at `max_levels`.
+std::vector<Grey> mip_chain(const Grey& base, int max_levels, ImageReader reader = ImageReader::automatic);
 
-// An RGB picture for --debug-png: draw, then save (atomic, PNG by extension).
-// What Canvas::save_png checks before it writes (an image type OIIO can
-// write, the folder exists), for a tool to fail fast. Throws Error(CannotWrite).
+// An RGB picture for --debug-png: draw, then save (atomic, through
+// stb_image_write: PNG, or BMP/TGA/JPEG by extension).
+// What Canvas::save_png checks before it writes (one of those types, the
+// folder exists), for a tool to fail fast. Throws Error(CannotWrite).
 void check_image_output(const std::string& path);
 
 class Canvas {
