@@ -1,6 +1,7 @@
 // fracture benchmark (issue 5): geodesic icospheres of ~1k, 10k, 100k and 1M
 // triangles x radial crack patterns of 8, 32 and 64 volumes, made in code.
-// Per case: wall time of fracture() (one call, one core), triangles/s, the
+// Per case: wall and CPU time of fracture() (one call; CPU of the whole process,
+// so worker threads count), triangles/s, the
 // process's peak RSS after the case (cases run in ascending size, so it is the
 // peak of the largest case so far), where the split's time goes, and the naive
 // baseline (CGAL corefine_and_compute_intersection of the whole target with
@@ -37,9 +38,9 @@ using bench_meshes::geodesic_sphere;
 
 namespace {
 
-double thread_cpu_s() {
+double process_cpu_s() {  // every thread's: fracture() may hand work to worker threads
   timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
@@ -83,9 +84,9 @@ void run_case(benchmark::State& state, int freq, int vols) {
   row.vols = vols;
   for (auto _ : state) {
     auto t0 = std::chrono::steady_clock::now();
-    double c0 = thread_cpu_s();
+    double c0 = process_cpu_s();
     FractureResult r = fracture(target, pat, pl, opt);
-    row.cpu = thread_cpu_s() - c0;
+    row.cpu = process_cpu_s() - c0;
     row.t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     row.pieces = r.pieces.size();
     row.stats.clear();
@@ -95,9 +96,9 @@ void run_case(benchmark::State& state, int freq, int vols) {
   row.rss = peak_rss_mb();
   if (row.tris <= env_or("CRACKKIT_BENCH_NAIVE_MAX_TRIS", 120000)) {
     auto t0 = std::chrono::steady_clock::now();
-    double c0 = thread_cpu_s();
+    double c0 = process_cpu_s();
     if (bench_api::run_naive(target, pat, pl)) {  // false: the API no longer has it ("skipped")
-      row.cpu_naive = thread_cpu_s() - c0;
+      row.cpu_naive = process_cpu_s() - c0;
       row.t_naive = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
   }
@@ -131,8 +132,8 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
 
-  std::printf("\nfracture: icosphere x radial pattern, one fracture() call, one core\n");
-  std::printf("wall = elapsed, cpu = this thread's CPU time (the machine is shared: cpu is the fair figure)\n");
+  std::printf("\nfracture: icosphere x radial pattern, one fracture() call\n");
+  std::printf("wall = elapsed, cpu = the process's CPU time, all threads (the machine is shared: wall grows with its load)\n");
   std::printf("%9s %5s %7s %9s %9s %12s %7s %10s %10s %9s\n", "triangles", "vols", "pieces", "wall_ms", "cpu_ms",
               "tri_per_cpu_s", "rss_MB", "naive_cpu", "naive_wall", "cpu_ratio");
   for (const Row& r : g_rows) {
@@ -173,33 +174,41 @@ int main(int argc, char** argv) {
   }
   double exp32 = -1;
   for (int vols : {8, 32, 64}) {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, sc = 0, sxc = 0;
     int n = 0;
     for (const Row& r : g_rows)
       if (r.vols == vols && r.tris >= 9000) {
-        double x = std::log(static_cast<double>(r.tris)), y = std::log(r.cpu);
-        sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
+        double x = std::log(static_cast<double>(r.tris)), y = std::log(r.t), yc = std::log(r.cpu);
+        sx += x, sy += y, sxx += x * x, sxy += x * y, sc += yc, sxc += x * yc, ++n;
       }
     if (n >= 2) {
-      double e = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-      std::printf("scaling exponent of cpu time (10k..%s, %d volumes): %.3f\n", max_tris >= 1e6 ? "1M" : "max", vols, e);
+      double e = (n * sxy - sx * sy) / (n * sxx - sx * sx), ec = (n * sxc - sx * sc) / (n * sxx - sx * sx);
+      std::printf("scaling exponent (10k..%s, %d volumes): %.3f wall, %.3f cpu\n", max_tris >= 1e6 ? "1M" : "max", vols,
+                  e, ec);
       if (vols == 32 && max_tris >= 1e6) exp32 = e;
     }
   }
   // Issue 11's targets on the synthetic patterns (the shipped ones are in
-  // bench_fracture_library); a miss is reported, never an exit status.
-  double ratio32 = -1;
+  // bench_fracture_library), judged on wall time as there; a miss is
+  // reported, never an exit status.
+  double ratio32 = -1, cpu_ratio32 = -1;
   for (const Row& r : g_rows)
-    if (r.vols == 32 && r.tris > 90000 && r.tris < 110000 && r.cpu_naive > 0) ratio32 = r.cpu_naive / r.cpu;
+    if (r.vols == 32 && r.tris > 90000 && r.tris < 110000 && r.t_naive > 0)
+      ratio32 = r.t_naive / r.t, cpu_ratio32 = r.cpu_naive / r.cpu;
   auto verdict = [](bool measured, bool pass) { return !measured ? "not measured" : pass ? "PASS" : "MISS"; };
   std::printf("\n");
   if (ratio32 > 0)
-    std::printf("target [synthetic radial] naive per-volume baseline / fracture at 100k x 32, cpu: measured %.1fx, limit >= 20x: %s\n",
-                ratio32, verdict(true, ratio32 >= 20));
+    std::printf("target [synthetic radial] naive per-volume baseline / fracture at 100k x 32: measured %.1fx wall (%.1fx cpu), "
+                "limit >= 20x: %s\n",
+                ratio32, cpu_ratio32, verdict(true, ratio32 >= 20));
   else
-    std::printf("target [synthetic radial] naive per-volume baseline / fracture at 100k x 32, cpu: measured -, limit >= 20x: %s\n",
+    std::printf("target [synthetic radial] naive per-volume baseline / fracture at 100k x 32: measured -, limit >= 20x: %s\n",
                 verdict(false, false));
-  std::printf("target [synthetic radial] scaling exponent 10k..1M, 32 volumes, cpu: measured %s, limit <= 1.1: %s\n",
-              exp32 > 0 ? std::to_string(exp32).substr(0, 5).c_str() : "-", verdict(exp32 > 0, exp32 <= 1.1));
+  if (exp32 > 0)
+    std::printf("target [synthetic radial] scaling exponent of wall time 10k..1M, 32 volumes: measured %.3f, limit <= 1.1: %s\n",
+                exp32, verdict(true, exp32 <= 1.1));
+  else
+    std::printf("target [synthetic radial] scaling exponent of wall time 10k..1M, 32 volumes: measured -, limit <= 1.1: %s\n",
+                verdict(false, false));
   return 0;
 }
