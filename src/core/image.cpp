@@ -501,8 +501,15 @@ void check_image_output(const std::string& path) {
 void Canvas::save_png(const std::string& path) const {
   if (!stb_io::writable_type(path)) fail_write(path, "cannot write an image of this type (use .png)");
   std::vector<unsigned char> bytes(px_.size());
-  for (size_t i = 0; i < px_.size(); ++i)
-    bytes[i] = static_cast<unsigned char>(std::lround(std::clamp(px_[i], 0.0f, 1.0f) * 255.0f));
+  for (size_t i = 0; i < px_.size(); ++i) {
+    // std::lround of a value in [0, 255], without the libm call: the integer
+    // part, plus one when the (exactly computed) fraction is at least 1/2.
+    float v = px_[i] * 255.0f;
+    if (!(v > 0.0f)) v = 0.0f;  // also NaN, as lround's 0 did
+    if (v > 255.0f) v = 255.0f;
+    int k = static_cast<int>(v);
+    bytes[i] = static_cast<unsigned char>(k + (v - static_cast<float>(k) >= 0.5f ? 1 : 0));
+  }
   std::string file;
   if (!stb_io::encode(path, w_, h_, 3, bytes.data(), &file)) fail_write(path, "cannot encode image");
   write_file_atomic(path, file);

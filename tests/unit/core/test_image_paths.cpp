@@ -7,6 +7,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -166,4 +168,49 @@ TEST(ImagePaths, OddSizesGoToTheModuleAndMatch) {
   auto r = mip_chain(g, 3, ImageReader::oiio);
   ASSERT_EQ(a.size(), 3u);
   for (size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(same_bits(a[k], r[k]));
+}
+
+// Pictures keep the pixels OpenImageIO wrote: each float becomes
+// lround(clamp(v, 0, 1) * 255), and the PNG holds exactly those bytes.
+TEST(ImagePaths, PicturesHoldTheRoundedPixels) {
+  const int w = 256, h = 64;
+  Canvas c(w, h);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-0.1f, 1.1f);
+  std::vector<float> want;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      // rows 0-3: every k/255 and the halfway points around it; then random values
+      float v[3];
+      for (int ch = 0; ch < 3; ++ch) {
+        int k = x;
+        if (y == 0) v[ch] = k / 255.0f;
+        else if (y == 1) v[ch] = (k + 0.5f) / 255.0f;
+        else if (y == 2) v[ch] = std::nextafter((k + 0.5f) / 255.0f, 0.0f);
+        else if (y == 3) v[ch] = ch == 0 ? std::nanf("") : ch == 1 ? -1.0f : 7.0f;
+        else v[ch] = u(rng);
+      }
+      c.pixel(x, y, {v[0], v[1], v[2]});
+    }
+  for (float v : c.rgb()) want.push_back(static_cast<float>(static_cast<unsigned char>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f))));
+  fs::path dir = fs::temp_directory_path() / ("crackkit-pictures-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const char* name : {"p.png", "p.bmp", "p.tga"}) {
+    std::string path = (dir / name).string();
+    c.save_png(path);
+    // Channel 0, 1 and 2 through the built-in reader and through OpenImageIO.
+    for (int ch = 0; ch < 3; ++ch)
+      for (ImageReader r : {ImageReader::light, ImageReader::oiio}) {
+        StrengthTexture t = read_strength_texture(path, std::to_string(ch), false, r);
+        ASSERT_EQ(t.image.width, w);
+        ASSERT_EQ(t.image.height, h);
+        for (size_t i = 0; i < t.image.v.size(); ++i)
+          ASSERT_EQ(t.image.v[i], want[i * 3 + ch] * (1.0f / 255.0f)) << name << " pixel " << i << " channel " << ch;
+      }
+    // The same pixels give the same bytes.
+    std::string again = (dir / ("again_" + std::string(name))).string();
+    c.save_png(again);
+    EXPECT_EQ(read_strength_texture(path).sha256, read_strength_texture(again).sha256) << name;
+  }
+  fs::remove_all(dir);
 }
