@@ -511,7 +511,7 @@ void Canvas::save_png(const std::string& path) const {
     bytes[i] = static_cast<unsigned char>(k + (v - static_cast<float>(k) >= 0.5f ? 1 : 0));
   }
   std::string file;
-  if (!stb_io::encode(path, w_, h_, 3, bytes.data(), &file)) fail_write(path, "cannot encode image");
+  if (!stb_io::encode(path, w_, h_, 3, bytes.data(), &file)) fail_write(path, "cannot encode image (PNG needs zlib, libz.so.1)");
   write_file_atomic(path, file);
 }
 
