@@ -155,7 +155,7 @@ struct Result {
   bool ok = false;
   std::string error;
   double tris = 0, pieces = 0, out_tris = 0, open_pieces = 0, volumes_hit = 0;
-  double place_ms = -1, wall_ms = -1, cpu_ms = -1, first_ms = -1, reps = 0;
+  double place_ms = -1, wall_ms = -1, cpu_ms = -1, first_ms = -1, best_ms = -1, reps = 0;
   double rss0_mb = 0, peak_mb = 0;
   double naive_ms = -1, naive_cpu_ms = -1;
   std::string naive_error;
@@ -220,7 +220,7 @@ void child_case(const Case& c, const Entry& e, int reps, int fd) {
     for (const Piece& p : r.pieces) out_tris += p.mesh.triangles.size(), open += p.closed ? 0 : 1;
     o << "ok 1\ntris " << target.triangles.size() << "\npieces " << r.pieces.size() << "\nout_tris " << out_tris
       << "\nopen_pieces " << (r.closed_target ? open : 0) << "\nplace_ms " << place_ms << "\nwall_ms " << median(walls)
-      << "\ncpu_ms " << median(cpus) << "\nfirst_ms " << walls[0] << "\nreps " << reps << "\nrss0_mb " << rss0 / 1024.0
+      << "\ncpu_ms " << median(cpus) << "\nfirst_ms " << walls[0] << "\nbest_ms " << *std::min_element(walls.begin(), walls.end()) << "\nreps " << reps << "\nrss0_mb " << rss0 / 1024.0
       << "\npeak_mb " << peak / 1024.0 << "\n";
     // The stats of the last call (every numeric field, whatever FractureStats holds).
     std::vector<std::pair<std::string, double>> st;
@@ -312,6 +312,7 @@ Result run_forked(const Case& c, const Entry& e, int reps, double timeout_s) {
     else if (k == "wall_ms") res.wall_ms = x;
     else if (k == "cpu_ms") res.cpu_ms = x;
     else if (k == "first_ms") res.first_ms = x;
+    else if (k == "best_ms") res.best_ms = x;
     else if (k == "reps") res.reps = x;
     else if (k == "rss0_mb") res.rss0_mb = x;
     else if (k == "peak_mb") res.peak_mb = x;
@@ -523,8 +524,8 @@ int main(int argc, char** argv) {
 
   // ---- the table
   std::printf("\nfracture x shipped patterns: one case per row (wall = median wall of the calls; cpu = process CPU)\n");
-  std::printf("%-12s %-18s %4s %6s %6s %8s %6s %8s %6s %4s %8s %9s %9s %8s %8s %10s %8s %9s %8s\n", "case", "entry",
-              "vols", "p_tris", "walls", "tris", "pieces", "out_tris", "out/in", "open", "place_ms", "wall_ms", "cpu_ms",
+  std::printf("%-12s %-18s %4s %6s %6s %8s %6s %8s %6s %4s %8s %9s %9s %9s %8s %8s %10s %8s %9s %8s\n", "case", "entry",
+              "vols", "p_tris", "walls", "tris", "pieces", "out_tris", "out/in", "open", "place_ms", "wall_ms", "best_ms", "cpu_ms",
               "rss_MB", "+MB", "naive_ms", "ratio", "ref_ms", "ref/wall");
   for (size_t i = 0; i < cases.size(); ++i) {
     const Case& c = cases[i];
@@ -539,10 +540,10 @@ int main(int argc, char** argv) {
     std::string ratio = r.naive_ms > 0 ? fmt("%.1fx", r.naive_ms / r.wall_ms) : "-";
     std::string ref = r.ref_ms > 0 ? fmt("%.1f", r.ref_ms) : "-";
     std::string ref_ratio = r.ref_ms > 0 ? fmt("%.1fx", r.ref_ms / r.wall_ms) : "-";
-    std::printf("%-12s %-18s %4zu %6zu %6s %8.0f %6.0f %8.0f %6.2f %4.0f %8.2f %9.2f %9.2f %8.1f %8.1f %10s %8s %9s %8s\n",
+    std::printf("%-12s %-18s %4zu %6zu %6s %8.0f %6.0f %8.0f %6.2f %4.0f %8.2f %9.2f %9.2f %9.2f %8.1f %8.1f %10s %8s %9s %8s\n",
                 c.name.c_str(), e.key.c_str(), e.pat.volumes.size(), e.triangles,
                 e.wall_triangles < 0 ? "-" : std::to_string(e.wall_triangles).c_str(), r.tris, r.pieces, r.out_tris,
-                r.out_tris / std::max(r.tris, 1.0), r.open_pieces, r.place_ms, r.wall_ms, r.cpu_ms, r.peak_mb,
+                r.out_tris / std::max(r.tris, 1.0), r.open_pieces, r.place_ms, r.wall_ms, r.best_ms, r.cpu_ms, r.peak_mb,
                 r.peak_mb - r.rss0_mb, naive.c_str(), ratio.c_str(), ref.c_str(), ref_ratio.c_str());
   }
   for (size_t i = 0; i < cases.size(); ++i)
@@ -551,8 +552,9 @@ int main(int argc, char** argv) {
                   results[i].naive_error.c_str());
   std::printf("p_tris: the pattern's triangles (every volume's); walls: PATTERN.json stats.wall_triangles;\n"
               "out/in: the pieces' triangles over the target's; open: pieces of a closed target not closed;\n"
-              "place_ms: ray_hit + place_pattern; rss_MB: the case's peak RSS (its own process: target,\n"
-              "library sample, fracture), +MB: above the RSS before fracture(); ratio: naive wall / wall;\n"
+              "place_ms: ray_hit + place_pattern; best_ms: the fastest call (the median is judged);\n"
+              "rss_MB: the case's peak RSS (its own process: target, library sample, fracture),\n"
+              "+MB: above the RSS before fracture(); ratio: naive wall / wall;\n"
               "ref_ms: one fracture() with the reference split (FractureOptions::Split::Corefine, where the API\n"
               "has it), ref/wall: its wall over wall_ms.\n");
 
@@ -700,7 +702,7 @@ int main(int argc, char** argv) {
   // The worst sampled entry on one kind of case: value(result) over the cases named `name`.
   struct Worst {
     bool any = false, failed = false;
-    double v = -1, cpu = -1;
+    double v = -1, cpu = -1, best = -1;
     std::string who;
   };
   auto worst_over = [&](const std::string& name, auto value) {
@@ -713,7 +715,7 @@ int main(int argc, char** argv) {
           continue;
         }
         double x = value(results[i]);
-        if (x > w.v) w.v = x, w.cpu = results[i].cpu_ms, w.who = entries[cases[i].entry].key;
+        if (x > w.v) w.v = x, w.cpu = results[i].cpu_ms, w.best = results[i].best_ms, w.who = entries[cases[i].entry].key;
       }
     return w;
   };
@@ -728,7 +730,8 @@ int main(int argc, char** argv) {
   {
     Worst w = worst_over("sphere_20k", [](const Result& r) { return r.place_ms + r.wall_ms; });
     targets.push_back({"sphere_20k x shipped pattern, in process, hit + place + fracture" + worst_label(w),
-                       measured_of(w, fmt("%.1f ms wall", w.v) + fmt(" (fracture %.1f ms CPU)", w.cpu)),
+                       measured_of(w, fmt("%.1f ms wall", w.v) + fmt(" (fracture: %.1f ms CPU", w.cpu) +
+                                          fmt(", best call %.1f ms wall)", w.best)),
                        fmt("%.0f ms", kLimitSphere20kMs), verdict_of(w, w.v <= kLimitSphere20kMs)});
   }
   {
@@ -817,7 +820,7 @@ int main(int argc, char** argv) {
       else {
         row.update(Json{{"triangles", r.tris},      {"pieces", r.pieces},     {"output_triangles", r.out_tris},
                         {"open_pieces", r.open_pieces}, {"place_ms", r.place_ms}, {"wall_ms", r.wall_ms},
-                        {"cpu_ms", r.cpu_ms},       {"first_ms", r.first_ms}, {"calls", r.reps},
+                        {"cpu_ms", r.cpu_ms},       {"first_ms", r.first_ms}, {"best_ms", r.best_ms}, {"calls", r.reps},
                         {"peak_rss_mb", r.peak_mb}, {"rss_before_mb", r.rss0_mb}});
         if (r.naive_ms > 0) row["naive_ms"] = r.naive_ms, row["naive_cpu_ms"] = r.naive_cpu_ms;
         if (r.ref_ms > 0) row["reference_split_ms"] = r.ref_ms, row["reference_split_cpu_ms"] = r.ref_cpu_ms;
