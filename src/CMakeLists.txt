@@ -27,14 +27,26 @@ target_compile_definitions(crackkit_core PRIVATE
   CRACKKIT_OIIO_MODULE_INSTALLED="${CMAKE_INSTALL_PREFIX}/lib/crackkit")
 # The OpenImageIO module: build/lib/crackkit/ beside build/bin/ (and
 # PREFIX/lib/crackkit/ when installed), found relative to the tool.
-add_library(crackkit_oiio MODULE imageio/oiio_module.cpp)
+if(CRACKKIT_SANITIZE)
+  # LeakSanitizer (GCC 12) crashes at exit walking the dynamic TLS of a library
+  # dlopen'ed after start ("Tracer caught signal 11"), as OpenImageIO's is when
+  # the module is loaded late: sanitized builds link the module, so it and
+  # OpenImageIO load at start as they did before; dlopen() then finds it loaded.
+  add_library(crackkit_oiio SHARED imageio/oiio_module.cpp)
+  target_link_libraries(crackkit_core PUBLIC crackkit_oiio)
+  target_compile_definitions(crackkit_core PRIVATE CRACKKIT_OIIO_LINKED)
+else()
+  add_library(crackkit_oiio MODULE imageio/oiio_module.cpp)
+endif()
 target_include_directories(crackkit_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crackkit_oiio PRIVATE OpenImageIO::OpenImageIO)
 set_target_properties(crackkit_oiio PROPERTIES PREFIX "lib" OUTPUT_NAME crackkit_oiio
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/crackkit)
 install(TARGETS crackkit_oiio LIBRARY DESTINATION lib/crackkit)
 # Every tool that reads images needs the module built beside it.
-add_dependencies(crackkit_core crackkit_oiio)
+if(NOT CRACKKIT_SANITIZE)
+  add_dependencies(crackkit_core crackkit_oiio)
+endif()
 # grow: crackgrow + cracklayer.
 crackkit_component(grow crackkit_core)
 # cells: enclose, volumize (CGAL arrangements), mesh (CGAL CDT), library.

@@ -43,6 +43,14 @@
 #define CRACKKIT_OIIO_MODULE_INSTALLED ""
 #endif
 
+#ifdef CRACKKIT_OIIO_LINKED
+// Sanitized builds link the module (src/CMakeLists.txt): this reference keeps
+// it (and OpenImageIO) loaded from the start; oiio_module() still dlopen()s it.
+extern "C" {
+__attribute__((used)) int (*const crackkit_oiio_linked)(void) = &crackkit_oiio_abi;
+}
+#endif
+
 namespace crackkit {
 
 namespace {

@@ -19,6 +19,14 @@
 #include <string>
 
 namespace {
+// One thread: a texture is small, and OpenImageIO's worker pool, started from
+// a dlopen'ed library, is what LeakSanitizer's tracer cannot walk at exit
+// (make test SANITIZE=address: "Tracer caught signal 11").
+void single_threaded() {
+  static const bool once = OIIO::attribute("threads", 1);
+  (void)once;
+}
+
 void put_error(const std::string& e, char* err, size_t errlen) {
   if (!err || errlen == 0) return;
   size_t n = std::min(e.size(), errlen - 1);
@@ -33,6 +41,7 @@ int crackkit_oiio_abi(void) { return CRACKKIT_OIIO_ABI; }
 
 int crackkit_oiio_read(const char* path, const void* bytes, size_t size, crackkit_oiio_image* out, char* err,
                        size_t errlen) {
+  single_threaded();
   std::memset(out, 0, sizeof *out);
   out->alpha_channel = -1;
   OIIO::Filesystem::IOMemReader mem(const_cast<void*>(bytes), size);
@@ -68,11 +77,12 @@ int crackkit_oiio_read(const char* path, const void* bytes, size_t size, crackki
 void crackkit_oiio_free(float* pixels) { std::free(pixels); }
 
 int crackkit_oiio_resize_box(const float* src, int width, int height, float* dst, int dst_width, int dst_height) {
+  single_threaded();
   OIIO::ImageSpec s(width, height, 1, OIIO::TypeDesc::FLOAT);
   OIIO::ImageBuf sbuf(s, const_cast<float*>(src));
   OIIO::ImageBuf dbuf(OIIO::ImageSpec(dst_width, dst_height, 1, OIIO::TypeDesc::FLOAT));
   OIIO::ROI roi(0, dst_width, 0, dst_height, 0, 1, 0, 1);
-  if (!OIIO::ImageBufAlgo::resize(dbuf, sbuf, "box", 0.0f, roi)) return CRACKKIT_OIIO_CANNOT_DECODE;
+  if (!OIIO::ImageBufAlgo::resize(dbuf, sbuf, "box", 0.0f, roi, 1)) return CRACKKIT_OIIO_CANNOT_DECODE;
   return dbuf.get_pixels(roi, OIIO::TypeDesc::FLOAT, dst) ? CRACKKIT_OIIO_OK : CRACKKIT_OIIO_CANNOT_DECODE;
 }
 
