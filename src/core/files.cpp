@@ -1,6 +1,7 @@
 #include "crackkit/files.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -30,10 +31,28 @@ std::string read_file(const std::string& path) {
   }
   std::error_code ec;
   if (fs::is_directory(path, ec)) fail_input(path, "is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail_input(path, std::string("cannot open: ") + std::strerror(errno));
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) fail_input(path, "read error");
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail_input(path, std::string("cannot open: ") + std::strerror(errno));
+  // Straight into the string (a character iterator reads 10 MB in tens of
+  // milliseconds), grown as needed: a pipe or /proc file has no size up front.
+  std::string bytes;
+  size_t used = 0;
+  struct stat st;
+  bytes.resize(::fstat(fd, &st) == 0 && st.st_size > 0 ? static_cast<size_t>(st.st_size) + 1 : size_t{1} << 16);
+  for (;;) {
+    if (used == bytes.size()) bytes.resize(bytes.size() * 2);
+    ssize_t n = ::read(fd, bytes.data() + used, bytes.size() - used);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      int e = errno;
+      ::close(fd);
+      fail_input(path, std::string("read error: ") + std::strerror(e));
+    }
+    if (n == 0) break;
+    used += static_cast<size_t>(n);
+  }
+  ::close(fd);
+  bytes.resize(used);
   return bytes;
 }
 

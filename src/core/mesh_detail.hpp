@@ -3,6 +3,7 @@
 #pragma once
 #include <charconv>
 #include <map>
+#include <unordered_map>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -53,7 +54,17 @@ class CornerMesh {
   const std::vector<Vec3>* pos_;
   const std::vector<Vec2>* uv_;
   const std::vector<Vec3>* nrm_;
-  std::map<std::tuple<long, long, long>, uint32_t> index_;
+  struct CornerHash {
+    size_t operator()(const std::tuple<long, long, long>& k) const {
+      uint64_t h = static_cast<uint64_t>(std::get<0>(k)) * 0x9E3779B97F4A7C15ULL;
+      h = (h ^ (h >> 29) ^ static_cast<uint64_t>(std::get<1>(k))) * 0xBF58476D1CE4E5B9ULL;
+      h = (h ^ (h >> 32) ^ static_cast<uint64_t>(std::get<2>(k))) * 0x94D049BB133111EBULL;
+      return static_cast<size_t>(h ^ (h >> 31));
+    }
+  };
+  // Hashed: a corner per face vertex, hundreds of thousands per mesh; the
+  // vertices are still numbered in order of first use.
+  std::unordered_map<std::tuple<long, long, long>, uint32_t, CornerHash> index_;
   std::vector<Corner> verts_;
   std::vector<std::array<uint32_t, 3>> tris_;
   std::vector<int> mats_;

@@ -22,8 +22,9 @@ namespace crackkit::detail {
 
 namespace {
 
-std::vector<std::string_view> split_ws(std::string_view s) {
-  std::vector<std::string_view> out;
+// Into `out` (cleared), so a caller reading many lines reuses one vector.
+void split_ws(std::string_view s, std::vector<std::string_view>& out) {
+  out.clear();
   size_t i = 0;
   while (i < s.size()) {
     while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
@@ -32,6 +33,10 @@ std::vector<std::string_view> split_ws(std::string_view s) {
     if (j > i) out.push_back(s.substr(i, j - i));
     i = j;
   }
+}
+std::vector<std::string_view> split_ws(std::string_view s) {
+  std::vector<std::string_view> out;
+  split_ws(s, out);
   return out;
 }
 
@@ -179,11 +184,12 @@ std::vector<NamedMesh> read_obj(const std::string& file, const std::string& byte
     }
     return true;
   };
+  std::vector<std::string_view> tok;
   for_each_line(bytes, [&](std::string_view raw, int line) {
     std::string_view s = trim(raw);
     if (s.empty() || s[0] == '#') return;
     if (!valid_utf8(s)) fail_line(line, "not valid UTF-8 text");
-    auto tok = split_ws(s);
+    split_ws(s, tok);
     std::string_view key = tok[0];
     if (key == "v") {
       auto v = numbers(tok, 3, 3, line, "v");

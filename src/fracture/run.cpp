@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <map>
 
 #include "crackkit/error.hpp"
@@ -207,6 +208,9 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
   }
 
   std::string target_bytes = read_file(job.target);
+  // The target's digest (for the manifest) on another core while the rest works.
+  std::future<std::string> target_sha256 =
+      std::async(std::launch::async, [&target_bytes] { return sha256_hex(target_bytes); });
   Mesh target = read_mesh(job.target);
   Library lib;
   std::string lib_file = job.library.empty() ? job.pattern : job.library;
@@ -312,7 +316,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
               {"material", job.options.material},
               {"direction", job.direction ? vec(*job.direction) : Json(nullptr)}};
   Json manifest = pieces_manifest(result, params);
-  manifest["inputs"] = Json{{"target", Json{{"file", relative_to(job.target, holder)}, {"sha256", sha256_hex(target_bytes)}}},
+  manifest["inputs"] = Json{{"target", Json{{"file", relative_to(job.target, holder)}, {"sha256", target_sha256.get()}}},
                             {job.library.empty() ? "pattern" : "library",
                              Json{{"file", relative_to(lib_file, holder)}, {"sha256", sha256_hex(lib_bytes)}}}};
   manifest["impacts"] = impacts;

@@ -90,10 +90,14 @@ struct EdgeKey {
   bool operator==(const EdgeKey& o) const { return edge == o.edge && tri == o.tri; }
 };
 struct EdgeKeyHash {
-  size_t operator()(const EdgeKey& k) const {
-    uint64_t h = k.edge * 0x9E3779B97F4A7C15ULL ^ (static_cast<uint64_t>(k.tri) * 0xC2B2AE3D27D4EB4FULL);
-    return static_cast<size_t>(h ^ (h >> 29));
+  // splitmix64's finaliser over both words: the low bits (the table's index)
+  // depend on every bit of the key.
+  static uint64_t mix(uint64_t x) {
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+    return x ^ (x >> 31);
   }
+  size_t operator()(const EdgeKey& k) const { return static_cast<size_t>(mix(k.edge ^ mix(k.tri + 0x9E3779B97F4A7C15ULL))); }
 };
 // Open addressing from an EdgeKey to a point id (std::unordered_map
 // allocates a node per entry; this is the hot map of the cut).
