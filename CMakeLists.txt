@@ -32,6 +32,7 @@ find_package(CGAL REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 add_subdirectory(src)
 add_subdirectory(tools)

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages crackkit needs (see ../shared/ENVIRONMENT.md).
+# Installs the Debian 12 packages crackkit needs (make deps, the first step of make demo / make test).
 # Idempotent: asks dpkg first and only runs apt-get when something is missing.
 set -euo pipefail
 pkgs=(cmake ninja-build g++ pkg-config
   libopenimageio-dev openimageio-tools libopencv-core-dev
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-  libopenmesh-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libjpeg62-turbo-dev
+  libopenmesh-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libjpeg62-turbo-dev libssl-dev
   libglfw3-dev libgl-dev libglew-dev xvfb xauth mesa-utils libosmesa6-dev
   libcli11-dev libgtest-dev libbenchmark-dev
   libimgui-dev)

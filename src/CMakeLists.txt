@@ -21,7 +21,7 @@ endfunction()
 # Images: stb_image/stb_image_write built in; OpenImageIO only in the module
 # below, which core loads with dlopen() when a file needs it (docs/formats.md).
 crackkit_component(core nlohmann_json::nlohmann_json CLI11::CLI11
-  OpenMeshCore TinyGLTF::TinyGLTF Threads::Threads ${CMAKE_DL_LIBS})
+  OpenMeshCore TinyGLTF::TinyGLTF Threads::Threads OpenSSL::Crypto ${CMAKE_DL_LIBS})
 target_compile_definitions(crackkit_core PUBLIC _USE_MATH_DEFINES)
 target_compile_definitions(crackkit_core PRIVATE
   CRACKKIT_OIIO_MODULE_INSTALLED="${CMAKE_INSTALL_PREFIX}/lib/crackkit")
