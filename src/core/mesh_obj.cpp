@@ -138,7 +138,7 @@ struct RawFace {
   int part;
   int material;  // index into material_names
   long np, nt, nn;  // pool sizes when the face was read (for negative indices)
-  std::vector<std::array<long, 3>> corners;  // raw OBJ indices, 0 = absent
+  size_t first, count;  // its corners in read_obj's `corners`: raw OBJ indices, 0 = absent
 };
 
 }  // namespace
@@ -147,6 +147,7 @@ std::vector<NamedMesh> read_obj(const std::string& file, const std::string& byte
   std::vector<Vec3> pos, nrm;
   std::vector<Vec2> uv;
   std::vector<RawFace> faces;
+  std::vector<std::array<long, 3>> corners;  // every face's, in order (one vector, not one per face)
   std::vector<std::string> part_names{""};
   std::vector<std::string> material_names;
   std::map<std::string, int> material_ids;
@@ -203,7 +204,7 @@ std::vector<NamedMesh> read_obj(const std::string& file, const std::string& byte
     } else if (key == "f") {
       if (tok.size() < 4) fail_line(line, "face with fewer than 3 vertices");
       RawFace f{line, part, material, static_cast<long>(pos.size()), static_cast<long>(uv.size()),
-                static_cast<long>(nrm.size()), {}};
+                static_cast<long>(nrm.size()), corners.size(), tok.size() - 1};
       for (size_t i = 1; i < tok.size(); ++i) {
         std::array<long, 3> c{0, 0, 0};
         std::string_view t = tok[i];
@@ -217,7 +218,7 @@ std::vector<NamedMesh> read_obj(const std::string& file, const std::string& byte
           t.remove_prefix(slash + 1);
           if (k == 2) fail_line(line, "bad face vertex '" + std::string(tok[i]) + "'");
         }
-        f.corners.push_back(c);
+        corners.push_back(c);
       }
       faces.push_back(std::move(f));
       part_used = true;
@@ -267,9 +268,11 @@ std::vector<NamedMesh> read_obj(const std::string& file, const std::string& byte
   std::vector<std::vector<Material>> part_mats(part_names.size());
   builders.reserve(part_names.size());
   for (size_t i = 0; i < part_names.size(); ++i) builders.emplace_back(&pos, &uv, &nrm);
+  std::vector<CornerMesh::Corner> cs;
   for (const RawFace& f : faces) {
-    std::vector<CornerMesh::Corner> cs;
-    for (const auto& c : f.corners) {
+    cs.clear();
+    for (size_t ci = f.first; ci < f.first + f.count; ++ci) {
+      const auto& c = corners[ci];
       CornerMesh::Corner k;
       k.p = resolve(c[0], f.np, pos.size(), f.line, "vertex", "vertices");
       k.t = resolve(c[1], f.nt, uv.size(), f.line, "texture coordinate", "texture coordinates");
