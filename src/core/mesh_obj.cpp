@@ -175,6 +175,9 @@ std::vector<NamedMesh> read_obj(const std::string& file, const std::string& byte
 
   // Names end up in glTF (JSON) and MTL files, which must be UTF-8 (FINDINGS F11).
   auto valid_utf8 = [](std::string_view t) {
+    bool ascii = true;  // the common case, checked first in one branch-free pass
+    for (char ch : t) ascii &= static_cast<unsigned char>(ch) < 0x80;
+    if (ascii) return true;
     for (size_t i = 0; i < t.size();) {
       unsigned char c = static_cast<unsigned char>(t[i]);
       size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
