@@ -193,6 +193,60 @@ std::vector<NamedMesh> read_obj(const std::string& file, const std::string& byte
     std::string_view s = trim(raw);
     if (s.empty() || s[0] == '#') return;
     if (!valid_utf8(s)) fail_line(line, "not valid UTF-8 text");
+    // Most lines of a big mesh are "v X Y Z" and "f A B C" (plain or A/B/C
+    // indices): read in place. Anything else, and any line these fast paths
+    // do not take exactly, goes through the general reading below (which
+    // also gives the errors).
+    if (s.size() > 2 && (s[0] == 'v' || s[0] == 'f') && s[1] == ' ') {
+      const char* p = s.data() + 2;
+      const char* e = s.data() + s.size();
+      auto blank = [&] {
+        while (p < e && (*p == ' ' || *p == '\t')) ++p;
+      };
+      auto ends_token = [&] { return p == e || *p == ' ' || *p == '\t'; };
+      if (s[0] == 'v') {
+        double v[3];
+        bool ok = true;
+        for (int k = 0; k < 3 && ok; ++k) {
+          blank();
+          auto r = std::from_chars(p, e, v[k]);
+          ok = r.ec == std::errc() && r.ptr != p && std::isfinite(v[k]);
+          p = r.ptr;
+          ok = ok && ends_token();
+        }
+        blank();
+        if (ok && p == e) {
+          pos.push_back({v[0], v[1], v[2]});
+          return;
+        }
+      } else {
+        size_t first = corners.size();
+        bool ok = true;
+        while (ok) {
+          blank();
+          if (p == e) break;
+          std::array<long, 3> c{0, 0, 0};
+          for (int k = 0; k < 3 && ok; ++k) {
+            auto r = std::from_chars(p, e, c[k]);
+            ok = r.ec == std::errc() && r.ptr != p && c[k] != 0;
+            p = r.ptr;
+            if (!ok || ends_token()) break;
+            ok = *p == '/' && k < 2;
+            ++p;
+          }
+          ok = ok && ends_token();
+          if (ok) corners.push_back(c);
+        }
+        size_t count = corners.size() - first;
+        if (ok && count >= 3) {
+          faces.push_back({line, part, material, static_cast<long>(pos.size()), static_cast<long>(uv.size()),
+                           static_cast<long>(nrm.size()), first, count});
+          part_used = true;
+          return;
+        }
+        corners.resize(first);
+      }
+    }
     split_ws(s, tok);
     std::string_view key = tok[0];
     if (key == "v") {
