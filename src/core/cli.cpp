@@ -1,5 +1,7 @@
 #include "crackkit/cli.hpp"
 
+#include <malloc.h>
+
 #include <unistd.h>
 
 #include <clocale>
@@ -84,6 +86,13 @@ Json Tool::config() const {
 
 int Tool::run(int argc, char** argv, const std::function<void()>& body) {
   std::setlocale(LC_ALL, "C");
+  // A tool runs once and exits: keep freed memory for the next allocation
+  // instead of giving big blocks back to the kernel and faulting fresh pages
+  // in again (glibc maps blocks over 128 KB on their own; a 75k-triangle
+  // fracture took ~24k page faults, a third of its time).
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
   std::ios::sync_with_stdio(true);
   for (int i = 0; i < argc; ++i) command_line_ += (i ? " " : "") + shell_quote(argv[i]);
   auto report = [&](const std::string& what) {
