@@ -131,7 +131,7 @@ class Simplifier {
     const size_t n = P.size();
     if (n < 3) return;
     keep_.assign(n, 1);
-    std::vector<std::pair<size_t, size_t>> todo;
+    std::vector<std::pair<size_t, size_t>> ranges;
     if (same(P.front(), P.back())) {
       // A closed chain: its far point is fixed too, or the loop would close on
       // a zero-length shortcut.
@@ -139,13 +139,13 @@ class Simplifier {
       size_t far = 1;
       for (size_t k = 2; k + 1 < n; ++k)
         if (length(P[k] - P[0]) > length(P[far] - P[0])) far = k;
-      todo = {{far, n - 1}, {0, far}};
+      ranges = {{far, n - 1}, {0, far}};
     } else {
-      todo = {{0, n - 1}};
+      ranges = {{0, n - 1}};
     }
-    while (!todo.empty()) {
-      auto [i, j] = todo.back();
-      todo.pop_back();
+    while (!ranges.empty()) {
+      auto [i, j] = ranges.back();
+      ranges.pop_back();
       if (j < i + 2) continue;
       size_t far = i + 1;
       double dmax = -1;
@@ -161,8 +161,8 @@ class Simplifier {
         }
         ++st_.refused;
       }
-      todo.push_back({far, j});
-      todo.push_back({i, far});
+      ranges.push_back({far, j});
+      ranges.push_back({i, far});
     }
     std::vector<Vec2> out;
     for (size_t k = 0; k < n; ++k)

@@ -779,45 +779,38 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   // 4. Untouched target triangles and walls: the cell (inside/outside) of a
   // labelled vertex of their component, else one ray per component.
   auto t3 = Clock::now();
-  std::vector<int> tlabel(target.tris.size(), INT32_MIN);
-  {
-    Components comp(target, touched);
-    std::vector<int> root_label(target.tris.size(), INT32_MIN);
-    for (uint32_t t = 0; t < target.tris.size(); ++t) {
-      if (touched[t]) continue;
-      uint32_t r = comp.find(t);
-      for (uint32_t v : target.tris[t])
-        if (vlabel[v] != INT32_MIN) set_corner(root_label, r, vlabel[v]);  // one cell per component
+  // Per triangle of `g` not in `cut`: the label its component's labelled
+  // vertices agree on, else `unlabelled(first triangle of the component)`.
+  auto label_uncut = [&](const GeoMesh& g, const std::vector<char>& cut, const std::vector<int>& vertex_label,
+                         auto&& unlabelled) {
+    Components comp(g, cut);
+    std::vector<int> root_label(g.tris.size(), INT32_MIN), label(g.tris.size(), INT32_MIN);
+    for (uint32_t t = 0; t < g.tris.size(); ++t) {
+      if (cut[t]) continue;
+      for (uint32_t v : g.tris[t])
+        if (vertex_label[v] != INT32_MIN) set_corner(root_label, comp.find(t), vertex_label[v]);
     }
-    for (uint32_t t = 0; t < target.tris.size(); ++t) {
-      if (touched[t]) continue;
+    for (uint32_t t = 0; t < g.tris.size(); ++t) {
+      if (cut[t]) continue;
       uint32_t r = comp.find(t);
-      if (root_label[r] == INT32_MIN) {
-        const auto& tr = target.tris[t];
-        Vec3 c = (target.points[tr[0]] + target.points[tr[1]] + target.points[tr[2]]) / 3;
-        bool in_box = true;
-        for (int k = 0; k < 3; ++k) in_box = in_box && c[k] >= wlo[k] && c[k] <= whi[k];
-        root_label[r] = in_box ? cell_at(walls, c) : rest;
-      }
-      tlabel[t] = root_label[r];
+      if (root_label[r] == INT32_MIN) root_label[r] = unlabelled(t);
+      label[t] = root_label[r];
     }
-  }
+    return label;
+  };
+  std::vector<int> tlabel = label_uncut(target, touched, vlabel, [&](uint32_t t) {
+    const auto& tr = target.tris[t];
+    Vec3 c = (target.points[tr[0]] + target.points[tr[1]] + target.points[tr[2]]) / 3;
+    bool in_box = true;
+    for (int k = 0; k < 3; ++k) in_box = in_box && c[k] >= wlo[k] && c[k] <= whi[k];
+    return in_box ? cell_at(walls, c) : rest;
+  });
   std::vector<char> wall_inside(W.tris.size(), 0);
   if (caps) {
-    Components comp(W, wall_touched);
-    std::vector<int> root_label(W.tris.size(), INT32_MIN);
-    for (uint32_t w = 0; w < W.tris.size(); ++w) {
-      if (wall_touched[w]) continue;
-      uint32_t r = comp.find(w);
-      for (uint32_t v : W.tris[w])
-        if (wlabel[v] != INT32_MIN) set_corner(root_label, r, wlabel[v]);  // one side per component
-    }
-    for (uint32_t w = 0; w < W.tris.size(); ++w) {
-      if (wall_touched[w]) continue;
-      uint32_t r = comp.find(w);
-      if (root_label[r] == INT32_MIN) root_label[r] = inside_target(target, W.points[W.tris[w][0]]) ? 1 : 0;
-      wall_inside[w] = root_label[r] == 1;
-    }
+    std::vector<int> wl = label_uncut(W, wall_touched, wlabel, [&](uint32_t w) {
+      return inside_target(target, W.points[W.tris[w][0]]) ? 1 : 0;
+    });
+    for (uint32_t w = 0; w < W.tris.size(); ++w) wall_inside[w] = wl[w] == 1;
   }
   T.label += secs(t3);
 
