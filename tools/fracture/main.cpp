@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
                  "Pieces smaller than this merge into the neighbour they share the most interface with")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--threads", o.threads, "Worker threads for the cut (0: one per hardware thread); the output is the same for any count")
+      ->check(CLI::Range(0u, 256u))
+      ->capture_default_str();
   app.add_option("-o,--output", job.output, "Pieces file: .glb, .gltf or .obj (+ .mtl)")->required();
   app.add_option("--manifest", job.manifest, "Also write the crackkit.pieces JSON manifest here");
   app.add_option("--debug-png", job.debug_png, "Also draw the pieces (exploded view) into this PNG");
