@@ -595,60 +595,92 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     pts.param.push_back(lambda);
     return pts.nt + pts.nw + static_cast<uint32_t>(pts.fresh.size() - 1);
   };
-  for (auto [t, w] : pairs) {
-    const auto& tt = target.tris[t];
-    const auto& wt = W.tris[w];
-    const Vec3 P[3] = {target.points[tt[0]], target.points[tt[1]], target.points[tt[2]]};
-    const Vec3 Q[3] = {W.points[wt[0]], W.points[wt[1]], W.points[wt[2]]};
-    int sT[3], sW[3];
-    for (int i = 0; i < 3; ++i) {
-      sT[i] = orient(Q[0], Q[1], Q[2], P[i]);
-      if (sT[i] == 0) special("a target vertex lies on a crack wall's plane");
-    }
-    if (sT[0] == sT[1] && sT[1] == sT[2]) continue;
-    for (int j = 0; j < 3; ++j) {
-      sW[j] = orient(P[0], P[1], P[2], Q[j]);
-      if (sW[j] == 0) special("a crack wall's vertex lies on a target triangle's plane");
-    }
-    if (sW[0] == sW[1] && sW[1] == sW[2]) continue;
-    End ends[6];
-    bool starts[6];
-    int n = 0;
-    // The edges of one triangle (corners c, vertex ids ids, signs s against the
-    // other triangle's plane, points of `mesh`) that cross the other triangle
-    // (corners o, plane through o): each a point, cached by (edge, other).
-    // `entry_sign`: the sign of the first corner of the edge along which the
-    // segment enters this triangle (along n_t x n_w: -1 for the target, whose
-    // entry edge starts behind the wall; +1 for the wall).
-    auto cross_edges = [&](const std::array<uint32_t, 3>& ids, const int* sg, const GeoMesh& mesh, const Vec3* o,
-                           uint32_t other, EdgeMap& cache, int entry_sign, bool on_target) {
+  // First, in parallel over runs of pairs: each pair's exact predicates and
+  // crossing points. A point on an edge that two target triangles (or walls)
+  // share is found from both, to the same bits: it is built on the edge's
+  // canonical direction.
+  struct Found {
+    EdgeKey key;      // (target edge, wall) for an X point, (wall edge, target triangle) for a Y point
+    Vec3 point;
+    double lambda;
+    int8_t edge;      // on this edge of the target triangle (X) or of the wall (Y)
+    bool x, start;
+  };
+  struct Cut {
+    size_t pair;
+    std::array<Found, 2> end;
+  };
+  const size_t run = 512;
+  std::vector<std::vector<Cut>> cuts((pairs.size() + run - 1) / run);
+  parallel_for(cuts.size(), threads, [&](size_t c, unsigned) {
+    for (size_t pi = c * run; pi < std::min(pairs.size(), (c + 1) * run); ++pi) {
+      auto [t, w] = pairs[pi];
+      const auto& tt = target.tris[t];
+      const auto& wt = W.tris[w];
+      const Vec3 P[3] = {target.points[tt[0]], target.points[tt[1]], target.points[tt[2]]};
+      const Vec3 Q[3] = {W.points[wt[0]], W.points[wt[1]], W.points[wt[2]]};
+      int sT[3], sW[3];
       for (int i = 0; i < 3; ++i) {
-        int k = (i + 1) % 3;
-        if (sg[i] == sg[k]) continue;
-        uint32_t lo = std::min(ids[i], ids[k]), hi = std::max(ids[i], ids[k]);
-        auto [it, fresh] = cache.try_emplace(EdgeKey{(static_cast<uint64_t>(lo) << 32) | hi, other});
-        if (fresh) {
-          const Vec3 &A = mesh.points[lo], &B = mesh.points[hi];
-          if (line_through_triangle(A, B, o)) {
-            double lambda;
-            Vec3 X = crossing(A, B, o[0], cross(o[1] - o[0], o[2] - o[0]), lambda);
-            *it = fresh_point(X, lambda, P, Q);
-          }
-        }
-        if (*it == kNone) continue;
-        if (n == 6) special("too many crossings");
-        ends[n].pid = *it;
-        (on_target ? ends[n].tedge : ends[n].wedge) = static_cast<int8_t>(i);
-        starts[n++] = sg[i] == entry_sign && sg[k] == -entry_sign;
+        sT[i] = orient(Q[0], Q[1], Q[2], P[i]);
+        if (sT[i] == 0) special("a target vertex lies on a crack wall's plane");
       }
-    };
-    cross_edges(tt, sT, target, Q, w, xcache, -1, true);  // X points: target edges through the wall
-    cross_edges(wt, sW, W, P, t, ycache, +1, false);      // Y points: wall edges through the target triangle
-    if (n == 0) continue;
-    if (n != 2 || starts[0] == starts[1]) special("a target triangle and a crack wall meet in more than a segment");
-    Segment s{t, w, starts[0] ? ends[0] : ends[1], starts[0] ? ends[1] : ends[0]};
-    segs.push_back(s);
-  }
+      if (sT[0] == sT[1] && sT[1] == sT[2]) continue;
+      for (int j = 0; j < 3; ++j) {
+        sW[j] = orient(P[0], P[1], P[2], Q[j]);
+        if (sW[j] == 0) special("a crack wall's vertex lies on a target triangle's plane");
+      }
+      if (sW[0] == sW[1] && sW[1] == sW[2]) continue;
+      Found found[6];
+      int n = 0;
+      // The edges of one triangle (vertex ids, signs against the other
+      // triangle's plane, points of `mesh`) that cross the other triangle
+      // (corners o). `entry_sign`: the sign of the first corner of the edge
+      // along which the segment enters this triangle (along n_t x n_w: -1 for
+      // the target, whose entry edge starts behind the wall; +1 for the wall).
+      auto cross_edges = [&](const std::array<uint32_t, 3>& ids, const int* sg, const GeoMesh& mesh, const Vec3* o,
+                             uint32_t other, int entry_sign, bool x) {
+        for (int i = 0; i < 3; ++i) {
+          int k = (i + 1) % 3;
+          if (sg[i] == sg[k]) continue;
+          uint32_t lo = std::min(ids[i], ids[k]), hi = std::max(ids[i], ids[k]);
+          const Vec3 &A = mesh.points[lo], &B = mesh.points[hi];
+          if (!line_through_triangle(A, B, o)) continue;
+          if (n == 6) special("too many crossings");
+          Found& f = found[n++];
+          f.key = EdgeKey{(static_cast<uint64_t>(lo) << 32) | hi, other};
+          f.point = crossing(A, B, o[0], cross(o[1] - o[0], o[2] - o[0]), f.lambda);
+          f.edge = static_cast<int8_t>(i);
+          f.x = x;
+          f.start = sg[i] == entry_sign && sg[k] == -entry_sign;
+        }
+      };
+      cross_edges(tt, sT, target, Q, w, -1, true);  // X points: target edges through the wall
+      cross_edges(wt, sW, W, P, t, +1, false);      // Y points: wall edges through the target triangle
+      if (n == 0) continue;
+      if (n != 2 || found[0].start == found[1].start)
+        special("a target triangle and a crack wall meet in more than a segment");
+      cuts[c].push_back({pi, {found[0], found[1]}});  // in the order found: ids are handed out in it
+    }
+  });
+  // Then in pair order: one id per point, and the segments.
+  for (const auto& in_run : cuts)
+    for (const Cut& cut : in_run) {
+      auto [t, w] = pairs[cut.pair];
+      const auto& tt = target.tris[t];
+      const auto& wt = W.tris[w];
+      const Vec3 P[3] = {target.points[tt[0]], target.points[tt[1]], target.points[tt[2]]};
+      const Vec3 Q[3] = {W.points[wt[0]], W.points[wt[1]], W.points[wt[2]]};
+      End ends[2];
+      for (int k = 0; k < 2; ++k) {
+        const Found& f = cut.end[k];
+        auto [it, fresh] = (f.x ? xcache : ycache).try_emplace(f.key);
+        if (fresh) *it = fresh_point(f.point, f.lambda, P, Q);
+        ends[k].pid = *it;
+        (f.x ? ends[k].tedge : ends[k].wedge) = f.edge;
+      }
+      bool first_starts = cut.end[0].start;
+      segs.push_back(Segment{t, w, first_starts ? ends[0] : ends[1], first_starts ? ends[1] : ends[0]});
+    }
   C.segments = segs.size();
   C.new_points = pts.fresh.size();
   T.intersect += secs(t1);
