@@ -223,7 +223,9 @@ Work attribute(const SplitPart& part, const std::vector<uint32_t>& tris, const S
       int mat = src.mesh->tri_material.empty() ? 0 : src.mesh->tri_material[s];
       for (int k = 0; k < 3; ++k) {
         Vec3 p = part.mesh.points[tr[k]];
-        Vec3 l = barycentric(p, a, b, c);
+        // A corner of the source triangle (most vertices: the uncut surface)
+        // has the barycentrics the general formula would give it exactly.
+        Vec3 l = p == a ? Vec3{1, 0, 0} : p == b ? Vec3{0, 1, 0} : p == c ? Vec3{0, 0, 1} : barycentric(p, a, b, c);
         Vec3 n = normalized(src.corner_normal[s][0] * l.x + src.corner_normal[s][1] * l.y + src.corner_normal[s][2] * l.z);
         Vec2 uv = corner_uv(*src.mesh, s, 0, pl) * l.x + corner_uv(*src.mesh, s, 1, pl) * l.y +
                   corner_uv(*src.mesh, s, 2, pl) * l.z;
