@@ -741,38 +741,35 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     std::array<std::vector<uint32_t>, 3> on_edge;
     std::vector<uint32_t> inner;
     std::vector<std::array<int, 4>> sides;
-    if (!task.wall) {
-      const auto& tt = target.tris[task.tri];
-      for (size_t s = task.begin; s < task.end; ++s) {
+    // The task's points (on the triangle's edge k, in order from corner k, or
+    // inside) and its segments with the labels left and right of them.
+    auto gather = [&](const Task& tk, const std::array<uint32_t, 3>& ids, int8_t End::*edge, auto&& labels) {
+      for (size_t s = tk.begin; s < tk.end; ++s) {
         const Segment& sg = segs[order[s]];
         for (const End* e : {&sg.start, &sg.end}) {
-          if (e->tedge >= 0) on_edge[e->tedge].push_back(e->pid);
+          if (e->*edge >= 0) on_edge[e->*edge].push_back(e->pid);
           else inner.push_back(e->pid);
         }
-        // Left of start -> end, seen from t's outside: the wall's back (its own cell).
-        const auto& c = walls.cells[sg.w];
-        sides.push_back({static_cast<int>(sg.start.pid), static_cast<int>(sg.end.pid), cell_label(c[0]),
-                         cell_label(c[1])});
+        std::array<int, 2> lr = labels(sg);
+        sides.push_back({static_cast<int>(sg.start.pid), static_cast<int>(sg.end.pid), lr[0], lr[1]});
       }
       std::sort(inner.begin(), inner.end());
       inner.erase(std::unique(inner.begin(), inner.end()), inner.end());
-      for (int e = 0; e < 3; ++e) sort_edge(on_edge[e], tt[e] > tt[(e + 1) % 3]);
+      for (int e = 0; e < 3; ++e) sort_edge(on_edge[e], ids[e] > ids[(e + 1) % 3]);
+    };
+    if (!task.wall) {
+      const auto& tt = target.tris[task.tri];
+      // Left of start -> end, seen from t's outside: the wall's back (its own cell).
+      gather(task, tt, &End::tedge, [&](const Segment& sg) {
+        const auto& c = walls.cells[sg.w];
+        return std::array<int, 2>{cell_label(c[0]), cell_label(c[1])};
+      });
       if (!retri->run_one_segment(tt, on_edge, inner, sides, task.faces, task.corner_label))
         retri->run(tt, on_edge, inner, sides, task.faces, task.corner_label);
     } else {
       const auto& wt = W.tris[task.tri];
-      for (size_t s = task.begin; s < task.end; ++s) {
-        const Segment& sg = segs[order[s]];
-        for (const End* e : {&sg.start, &sg.end}) {
-          if (e->wedge >= 0) on_edge[e->wedge].push_back(e->pid);
-          else inner.push_back(e->pid);
-        }
-        // Left of start -> end, seen from w's front: outside the target.
-        sides.push_back({static_cast<int>(sg.start.pid), static_cast<int>(sg.end.pid), 0, 1});
-      }
-      std::sort(inner.begin(), inner.end());
-      inner.erase(std::unique(inner.begin(), inner.end()), inner.end());
-      for (int e = 0; e < 3; ++e) sort_edge(on_edge[e], wt[e] > wt[(e + 1) % 3]);
+      // Left of start -> end, seen from w's front: outside the target.
+      gather(task, wt, &End::wedge, [](const Segment&) { return std::array<int, 2>{0, 1}; });
       std::array<uint32_t, 3> corners{wt[0] + pts.nt, wt[1] + pts.nt, wt[2] + pts.nt};
       retri->run(corners, on_edge, inner, sides, task.faces, task.corner_label);
       // Keep the inside faces only.
