@@ -58,7 +58,25 @@ struct Walls {
   // every cell (the triangle is on the pattern's hull).
   std::vector<std::array<int, 2>> cells;
   int cell_count = 0;
+  // Planar facets (find_facets): edge-connected wall triangles that are
+  // coplanar in the pattern's own coordinates, have the same cells on each
+  // side and form a disk. A crack wall is a vertical extrusion there, so each
+  // of its quads is one facet. The split cuts a facet as one polygon: a crack
+  // line crossing a quad's diagonal gets no vertex there.
+  struct Facet {
+    std::vector<uint32_t> loop;      // boundary, counter-clockwise about the walls' normal (wall point ids)
+    std::vector<uint32_t> interior;  // its vertices inside the disk
+    uint32_t first = 0;              // its lowest wall triangle
+  };
+  std::vector<Facet> facets;
+  std::vector<uint32_t> facet;  // per triangle
+  // Per triangle edge k (corner k -> k+1): its index in the facet's loop, or
+  // -1 when the edge is inside the facet.
+  std::vector<std::array<int32_t, 3>> edge_slot;
 };
+// Fills walls.facets, facet and edge_slot; `pattern_points`: each wall
+// point's position in pattern space (where coplanarity is decided, exactly).
+void find_facets(Walls& walls, const std::vector<Vec3>& pattern_points);
 
 // Thrown by split_by_walls when the placed pattern is not in general position
 // with the target (an exact predicate is zero: a vertex on a wall's plane, an

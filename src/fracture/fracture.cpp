@@ -675,6 +675,7 @@ Walls place_walls(const Pattern& pattern, const Placement& pl, Bounds& box) {
   };
   std::unordered_map<std::array<uint32_t, 3>, uint32_t, TriHash> seen;
   const std::string not_tiling = "the crack volumes do not tile a closed region (their shared walls differ)";
+  std::vector<Vec3> pattern_points;
   for (size_t v = 0; v < pattern.volumes.size(); ++v) {
     const Mesh& m = pattern.volumes[v].mesh;
     std::vector<uint32_t> id(m.positions.size());
@@ -683,6 +684,7 @@ Walls place_walls(const Pattern& pattern, const Placement& pl, Bounds& box) {
       auto [it, fresh] = at.try_emplace(p, static_cast<uint32_t>(w.mesh.points.size()));
       if (fresh) {
         w.mesh.points.push_back(p);
+        pattern_points.push_back(m.positions[i]);
         for (int k = 0; k < 3; ++k) box.lo[k] = std::min(box.lo[k], p[k]), box.hi[k] = std::max(box.hi[k], p[k]);
       }
       id[i] = it->second;
@@ -713,6 +715,7 @@ Walls place_walls(const Pattern& pattern, const Placement& pl, Bounds& box) {
   for (size_t t = 0; t < w.mesh.tris.size(); ++t)
     if (w.cells[t][1] < 0) hull.tris.push_back(w.mesh.tris[t]);
   if (topology(hull) != Topo::Closed) fail_input(pattern.path, not_tiling);
+  find_facets(w, pattern_points);
   return w;
 }
 

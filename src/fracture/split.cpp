@@ -44,6 +44,7 @@
 #include <cstring>
 #include <memory>
 #include <numeric>
+#include <span>
 #include <unordered_set>
 
 #include "crackkit/fracture_split.hpp"
@@ -273,15 +274,22 @@ class Retriangulator {
     }
     return true;
   }
-  // corners: the triangle's three pids; on_edge[k]: pids on edge k (corner k
+  // corners: the polygon's pids, counter-clockwise about its normal (a
+  // triangle, or a wall facet's loop); on_edge[k]: pids on edge k (corner k
   // -> k+1) in order from corner k; inner: pids inside; segs: (start, end,
-  // left label, right label) as seen from the triangle's outside (its normal).
+  // left label, right label) as seen from the polygon's outside (its normal).
   // Fills faces and the label of the region at each corner.
-  void run(const std::array<uint32_t, 3>& corners, const std::array<std::vector<uint32_t>, 3>& on_edge,
+  void run(std::span<const uint32_t> corners, std::span<const std::vector<uint32_t>> on_edge,
            const std::vector<uint32_t>& inner, const std::vector<std::array<int, 4>>& segs, std::vector<Face>& faces,
-           std::array<int, 3>& corner_label) {
-    const Vec3 a = pts_[corners[0]], b = pts_[corners[1]], c = pts_[corners[2]];
-    Vec3 n = cross(b - a, c - a);
+           std::span<int> corner_label) {
+    const size_t nc = corners.size();
+    Vec3 n{0, 0, 0};
+    if (nc == 3) {
+      const Vec3 a = pts_[corners[0]], b = pts_[corners[1]], c = pts_[corners[2]];
+      n = cross(b - a, c - a);
+    } else {  // Newell's normal of the (planar) loop
+      for (size_t i = 0; i < nc; ++i) n = n + cross(pts_[corners[i]], pts_[corners[(i + 1) % nc]]);
+    }
     int k = 0;
     for (int i = 1; i < 3; ++i)
       if (std::abs(n[i]) > std::abs(n[k])) k = i;
@@ -301,16 +309,22 @@ class Retriangulator {
       for (uint32_t p : e) add(p);
     for (uint32_t p : inner) add(p);
     if (cdt_.number_of_vertices() != used_.size()) special("two points of one cut face project onto one point");
+    // A constraint through another point is split there by the CDT: then it
+    // is no longer an edge, and the point lies on it after rounding.
+    auto constrain = [&](uint32_t p, uint32_t q) {
+      cdt_.insert_constraint(vh_[p], vh_[q]);
+      if (!cdt_.is_edge(vh_[p], vh_[q])) special("a cut segment passes through a point after rounding");
+    };
     try {
-      for (int e = 0; e < 3; ++e) {
+      for (size_t e = 0; e < nc; ++e) {
         uint32_t prev = corners[e];
         for (uint32_t p : on_edge[e]) {
-          cdt_.insert_constraint(vh_[prev], vh_[p]);
+          constrain(prev, p);
           prev = p;
         }
-        cdt_.insert_constraint(vh_[prev], vh_[corners[(e + 1) % 3]]);
+        constrain(prev, corners[(e + 1) % nc]);
       }
-      for (const auto& s : segs) cdt_.insert_constraint(vh_[s[0]], vh_[s[1]]);
+      for (const auto& s : segs) constrain(static_cast<uint32_t>(s[0]), static_cast<uint32_t>(s[1]));
     } catch (const CDT::Intersection_of_constraints_exception&) {
       special("cut segments cross after rounding");
     }
@@ -368,7 +382,7 @@ class Retriangulator {
       o.label = region_label_[f->info()];
       faces.push_back(o);
     }
-    for (int i = 0; i < 3; ++i) {
+    for (size_t i = 0; i < nc; ++i) {
       corner_label[i] = INT32_MIN;
       CDT::Face_circulator g = cdt_.incident_faces(vh_[corners[i]]), end = g;
       do {
@@ -496,6 +510,123 @@ bool inside_target(const GeoMesh& g, Vec3 p) {
 }
 
 }  // namespace
+
+void find_facets(Walls& walls, const std::vector<Vec3>& pp) {
+  const GeoMesh& g = walls.mesh;
+  const uint32_t n = static_cast<uint32_t>(g.tris.size());
+  auto key = [](uint32_t a, uint32_t b) { return (static_cast<uint64_t>(a) << 32) | b; };
+  // Every directed edge with its triangle edge (3 t + k), and how many
+  // triangles hold each undirected edge (three or more where cracks meet).
+  std::vector<std::pair<uint64_t, uint32_t>> half;
+  half.reserve(3 * size_t{n});
+  for (uint32_t t = 0; t < n; ++t)
+    for (int k = 0; k < 3; ++k) half.emplace_back(key(g.tris[t][k], g.tris[t][(k + 1) % 3]), 3 * t + k);
+  std::sort(half.begin(), half.end());
+  std::vector<uint64_t> undirected(half.size());
+  for (size_t i = 0; i < half.size(); ++i) {
+    uint32_t a = static_cast<uint32_t>(half[i].first >> 32), b = static_cast<uint32_t>(half[i].first);
+    undirected[i] = key(std::min(a, b), std::max(a, b));
+  }
+  std::sort(undirected.begin(), undirected.end());
+  auto holders = [&](uint32_t a, uint32_t b) {
+    auto r = std::equal_range(undirected.begin(), undirected.end(), key(std::min(a, b), std::max(a, b)));
+    return r.second - r.first;
+  };
+  auto opposite = [&](uint32_t a, uint32_t b) -> int64_t {  // the triangle edge b -> a, if it is the only one
+    auto r = std::equal_range(half.begin(), half.end(), std::make_pair(key(b, a), 0u),
+                              [](const auto& x, const auto& y) { return x.first < y.first; });
+    return r.second - r.first == 1 ? static_cast<int64_t>(r.first->second) : -1;
+  };
+  // Joined across an edge held by exactly two triangles, opposite ways, with
+  // the same cells, whose four corners are coplanar in pattern space.
+  std::vector<uint32_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<uint8_t> inside(3 * size_t{n}, 0);  // triangle edge k joins two triangles of one facet
+  for (uint32_t t = 0; t < n; ++t)
+    for (int k = 0; k < 3; ++k) {
+      uint32_t a = g.tris[t][k], b = g.tris[t][(k + 1) % 3];
+      int64_t o = opposite(a, b);
+      if (o < 0 || holders(a, b) != 2) continue;
+      uint32_t u = static_cast<uint32_t>(o / 3);
+      if (u <= t || walls.cells[u] != walls.cells[t]) continue;
+      uint32_t c = g.tris[t][(k + 2) % 3], d = g.tris[u][(o % 3 + 2) % 3];
+      if (orient(pp[a], pp[b], pp[c], pp[d]) != 0) continue;
+      inside[3 * t + k] = inside[o] = 1;
+      uint32_t x = find(t), y = find(u);
+      if (x != y) parent[std::max(x, y)] = std::min(x, y);
+    }
+  walls.facets.clear();
+  walls.facet.assign(n, UINT32_MAX);
+  walls.edge_slot.assign(n, {0, 1, 2});
+  std::vector<std::vector<uint32_t>> members;
+  std::vector<uint32_t> index_of(n, UINT32_MAX);
+  for (uint32_t t = 0; t < n; ++t) {
+    uint32_t r = find(t);
+    if (index_of[r] == UINT32_MAX) index_of[r] = static_cast<uint32_t>(members.size()), members.emplace_back();
+    members[index_of[r]].push_back(t);
+  }
+  auto single = [&](uint32_t t) {
+    walls.facet[t] = static_cast<uint32_t>(walls.facets.size());
+    walls.edge_slot[t] = {0, 1, 2};
+    walls.facets.push_back({{g.tris[t][0], g.tris[t][1], g.tris[t][2]}, {}, t});
+  };
+  for (const auto& tris : members) {
+    if (tris.size() == 1) {
+      single(tris[0]);
+      continue;
+    }
+    // The boundary must be one loop and the facet a disk (V - E + F = 1);
+    // anything else is cut triangle by triangle.
+    std::vector<std::array<uint32_t, 3>> bound;  // (from, to, 3 t + k)
+    std::vector<uint32_t> verts;
+    size_t inner_edges = 0;
+    for (uint32_t t : tris)
+      for (int k = 0; k < 3; ++k) {
+        verts.push_back(g.tris[t][k]);
+        if (inside[3 * t + k]) ++inner_edges;
+        else bound.push_back({g.tris[t][k], g.tris[t][(k + 1) % 3], 3 * t + static_cast<uint32_t>(k)});
+      }
+    std::sort(verts.begin(), verts.end());
+    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+    std::sort(bound.begin(), bound.end());
+    bool disk = static_cast<int64_t>(verts.size()) - static_cast<int64_t>(inner_edges / 2 + bound.size()) +
+                    static_cast<int64_t>(tris.size()) == 1;
+    for (size_t i = 1; i < bound.size() && disk; ++i) disk = bound[i][0] != bound[i - 1][0];
+    Walls::Facet f;
+    f.first = tris[0];
+    std::vector<std::pair<uint32_t, int32_t>> slots;  // (3 t + k, loop index)
+    if (disk) {
+      auto next = [&](uint32_t v) {
+        auto it = std::lower_bound(bound.begin(), bound.end(), std::array<uint32_t, 3>{v, 0, 0});
+        return it != bound.end() && (*it)[0] == v ? &*it : nullptr;
+      };
+      const std::array<uint32_t, 3>* e = &bound[0];
+      while (disk && f.loop.size() < bound.size()) {
+        slots.emplace_back((*e)[2], static_cast<int32_t>(f.loop.size()));
+        f.loop.push_back((*e)[0]);
+        e = next((*e)[1]);
+        disk = e != nullptr;
+      }
+      disk = disk && f.loop.size() == bound.size() && e == &bound[0];
+    }
+    if (!disk) {
+      for (uint32_t t : tris) single(t);
+      continue;
+    }
+    std::vector<uint32_t> loop_sorted = f.loop;
+    std::sort(loop_sorted.begin(), loop_sorted.end());
+    for (uint32_t v : verts)
+      if (!std::binary_search(loop_sorted.begin(), loop_sorted.end(), v)) f.interior.push_back(v);
+    const uint32_t id = static_cast<uint32_t>(walls.facets.size());
+    for (uint32_t t : tris) walls.facet[t] = id, walls.edge_slot[t] = {-1, -1, -1};
+    for (auto [tk, i] : slots) walls.edge_slot[tk / 3][tk % 3] = i;
+    walls.facets.push_back(std::move(f));
+  }
+}
 
 std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed, bool caps, const Walls& walls,
                                       unsigned threads, OnePassTimings* timings, SplitCounts* counts) {
@@ -704,12 +835,12 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   };
   struct Task {
     bool wall;
-    uint32_t tri;          // target or wall triangle
+    uint32_t tri;          // target triangle, or wall facet
     size_t begin, end;     // its segments: segs[order[begin..end)]
     std::vector<Retriangulator::Face> faces;
-    std::array<int, 3> corner_label;
+    std::vector<int> corner_label;
   };
-  std::vector<uint32_t> order(segs.size());  // segments by target triangle (as made), then by wall
+  std::vector<uint32_t> order(segs.size());  // segments by target triangle (as made), then by wall facet
   std::iota(order.begin(), order.end(), 0);
   std::vector<Task> tasks;
   for (size_t i = 0; i < segs.size();) {
@@ -720,57 +851,105 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   }
   const size_t target_tasks = tasks.size();
   if (caps) {
-    std::vector<uint32_t> by_wall(segs.size());
-    std::iota(by_wall.begin(), by_wall.end(), 0);
-    std::stable_sort(by_wall.begin(), by_wall.end(), [&](uint32_t a, uint32_t b) { return segs[a].w < segs[b].w; });
-    order.insert(order.end(), by_wall.begin(), by_wall.end());
+    std::vector<uint32_t> by_facet(segs.size());
+    std::iota(by_facet.begin(), by_facet.end(), 0);
+    std::stable_sort(by_facet.begin(), by_facet.end(),
+                     [&](uint32_t a, uint32_t b) { return walls.facet[segs[a].w] < walls.facet[segs[b].w]; });
+    order.insert(order.end(), by_facet.begin(), by_facet.end());
     for (size_t i = segs.size(); i < order.size();) {
       size_t j = i;
-      while (j < order.size() && segs[order[j]].w == segs[order[i]].w) ++j;
-      tasks.push_back({true, segs[order[i]].w, i, j, {}, {}});
+      const uint32_t f = walls.facet[segs[order[i]].w];
+      while (j < order.size() && walls.facet[segs[order[j]].w] == f) ++j;
+      tasks.push_back({true, f, i, j, {}, {}});
       i = j;
     }
   }
   std::vector<std::unique_ptr<Retriangulator>> workers(worker_count(threads));
   std::vector<size_t> cost(tasks.size());  // a wall's triangulation grows with its points
   for (size_t i = 0; i < tasks.size(); ++i) cost[i] = (tasks[i].end - tasks[i].begin) * (tasks[i].wall ? 4 : 1);
+  // A Y point on an edge inside a wall facet is no vertex of the result: the
+  // two segments that meet there (one ends, the other starts, both between
+  // the same cells) become one.
+  auto dropped = [&](const Segment& sg, const End& e) { return e.wedge >= 0 && walls.edge_slot[sg.w][e.wedge] < 0; };
   parallel_for_costliest_first(cost, threads, [&](size_t ti, unsigned worker) {
     auto& retri = workers[worker];
     if (!retri) retri = std::make_unique<Retriangulator>(pts);
     Task& task = tasks[ti];
-    std::array<std::vector<uint32_t>, 3> on_edge;
+    std::vector<std::vector<uint32_t>> on_edge;
     std::vector<uint32_t> inner;
     std::vector<std::array<int, 4>> sides;
-    // The task's points (on the triangle's edge k, in order from corner k, or
-    // inside) and its segments with the labels left and right of them.
-    auto gather = [&](const Task& tk, const std::array<uint32_t, 3>& ids, int8_t End::*edge, auto&& labels) {
+    // The task's points (on the polygon's edge k, in order from corner k, or
+    // inside) and its segments with the labels left and right of them, the
+    // segments through dropped points joined. `slot`: the polygon edge an
+    // end lies on, or -1.
+    auto gather = [&](const Task& tk, std::span<const uint32_t> ids, auto&& slot, auto&& labels) {
+      on_edge.assign(ids.size(), {});
+      std::vector<std::array<int, 4>> raw;
+      std::vector<std::pair<uint32_t, uint32_t>> from_dropped;  // (dropped start pid, raw index)
       for (size_t s = tk.begin; s < tk.end; ++s) {
         const Segment& sg = segs[order[s]];
         for (const End* e : {&sg.start, &sg.end}) {
-          if (e->*edge >= 0) on_edge[e->*edge].push_back(e->pid);
+          if (dropped(sg, *e)) continue;
+          int k = slot(sg, *e);
+          if (k >= 0) on_edge[k].push_back(e->pid);
           else inner.push_back(e->pid);
         }
+        if (dropped(sg, sg.start)) from_dropped.emplace_back(sg.start.pid, static_cast<uint32_t>(raw.size()));
         std::array<int, 2> lr = labels(sg);
-        sides.push_back({static_cast<int>(sg.start.pid), static_cast<int>(sg.end.pid), lr[0], lr[1]});
+        raw.push_back({static_cast<int>(sg.start.pid), static_cast<int>(sg.end.pid), lr[0], lr[1]});
       }
       std::sort(inner.begin(), inner.end());
       inner.erase(std::unique(inner.begin(), inner.end()), inner.end());
-      for (int e = 0; e < 3; ++e) sort_edge(on_edge[e], ids[e] > ids[(e + 1) % 3]);
+      for (size_t e = 0; e < ids.size(); ++e) sort_edge(on_edge[e], ids[e] > ids[(e + 1) % ids.size()]);
+      if (from_dropped.empty()) {
+        sides = std::move(raw);
+        return;
+      }
+      std::sort(from_dropped.begin(), from_dropped.end());
+      size_t joined = 0;
+      std::vector<char> is_dropped_start(raw.size(), 0);
+      for (auto [pid, i] : from_dropped) is_dropped_start[i] = 1;
+      for (size_t i = 0; i < raw.size(); ++i) {
+        if (is_dropped_start[i]) continue;
+        std::array<int, 4> s = raw[i];
+        for (;;) {
+          uint32_t e = static_cast<uint32_t>(s[1]);
+          auto it = std::lower_bound(from_dropped.begin(), from_dropped.end(), std::make_pair(e, 0u));
+          if (it == from_dropped.end() || it->first != e) break;  // s ends at a kept point
+          const auto& nx = raw[it->second];
+          if (nx[2] != s[2] || nx[3] != s[3] || ++joined > from_dropped.size())
+            special("segments through a wall facet's inner edge disagree");
+          s[1] = nx[1];
+        }
+        sides.push_back(s);
+      }
+      if (joined != from_dropped.size()) special("a cut loop lies inside a wall facet");
     };
     if (!task.wall) {
       const auto& tt = target.tris[task.tri];
       // Left of start -> end, seen from t's outside: the wall's back (its own cell).
-      gather(task, tt, &End::tedge, [&](const Segment& sg) {
-        const auto& c = walls.cells[sg.w];
-        return std::array<int, 2>{cell_label(c[0]), cell_label(c[1])};
-      });
-      if (!retri->run_one_segment(tt, on_edge, inner, sides, task.faces, task.corner_label))
-        retri->run(tt, on_edge, inner, sides, task.faces, task.corner_label);
+      gather(
+          task, tt, [](const Segment&, const End& e) { return static_cast<int>(e.tedge); },
+          [&](const Segment& sg) {
+            const auto& c = walls.cells[sg.w];
+            return std::array<int, 2>{cell_label(c[0]), cell_label(c[1])};
+          });
+      std::array<std::vector<uint32_t>, 3> edges3{std::move(on_edge[0]), std::move(on_edge[1]), std::move(on_edge[2])};
+      std::array<int, 3> corner3;
+      if (!retri->run_one_segment(tt, edges3, inner, sides, task.faces, corner3))
+        retri->run(tt, edges3, inner, sides, task.faces, corner3);
+      task.corner_label.assign(corner3.begin(), corner3.end());
     } else {
-      const auto& wt = W.tris[task.tri];
+      const Walls::Facet& fc = walls.facets[task.tri];
       // Left of start -> end, seen from w's front: outside the target.
-      gather(task, wt, &End::wedge, [](const Segment&) { return std::array<int, 2>{0, 1}; });
-      std::array<uint32_t, 3> corners{wt[0] + pts.nt, wt[1] + pts.nt, wt[2] + pts.nt};
+      gather(
+          task, fc.loop,
+          [&](const Segment& sg, const End& e) { return e.wedge >= 0 ? walls.edge_slot[sg.w][e.wedge] : -1; },
+          [](const Segment&) { return std::array<int, 2>{0, 1}; });
+      std::vector<uint32_t> corners(fc.loop.size());
+      for (size_t i = 0; i < corners.size(); ++i) corners[i] = fc.loop[i] + pts.nt;
+      for (uint32_t v : fc.interior) inner.push_back(v + pts.nt);
+      task.corner_label.resize(corners.size());
       retri->run(corners, on_edge, inner, sides, task.faces, task.corner_label);
       // Keep the inside faces only.
       std::erase_if(task.faces, [](const Retriangulator::Face& f) { return f.label != 1; });
@@ -780,9 +959,9 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   std::vector<uint32_t> face_begin;  // per cut target triangle, into faces (in target order)
   std::vector<char> touched(target.tris.size(), 0);
   std::vector<int> vlabel(target.points.size(), INT32_MIN);
+  std::vector<uint32_t> cap_begin(walls.facets.size() + 1, 0);  // per facet, into cap_faces
   std::vector<Retriangulator::Face> cap_faces;
-  std::vector<uint32_t> cap_wall;  // per cap face: the wall triangle
-  std::vector<char> wall_touched(W.tris.size(), 0);
+  std::vector<char> wall_touched(W.tris.size(), 0), facet_touched(walls.facets.size(), 0);
   std::vector<int> wlabel(W.points.size(), INT32_MIN);  // 1 inside the target, 0 outside
   for (size_t ti = 0; ti < tasks.size(); ++ti) {
     Task& task = tasks[ti];
@@ -793,13 +972,15 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
       for (int k = 0; k < 3; ++k) set_corner(vlabel, tt[k], task.corner_label[k]);
       touched[task.tri] = 1;
     } else {
-      const auto& wt = W.tris[task.tri];
+      const Walls::Facet& fc = walls.facets[task.tri];
+      cap_begin[task.tri] = static_cast<uint32_t>(cap_faces.size());  // facets come in order
       cap_faces.insert(cap_faces.end(), task.faces.begin(), task.faces.end());
-      cap_wall.resize(cap_faces.size(), task.tri);
-      for (int k = 0; k < 3; ++k) set_corner(wlabel, wt[k], task.corner_label[k]);
-      wall_touched[task.tri] = 1;
+      cap_begin[task.tri + 1] = static_cast<uint32_t>(cap_faces.size());
+      for (size_t k = 0; k < fc.loop.size(); ++k) set_corner(wlabel, fc.loop[k], task.corner_label[k]);
+      facet_touched[task.tri] = 1;
     }
   }
+  for (uint32_t w = 0; w < W.tris.size(); ++w) wall_touched[w] = facet_touched[walls.facet[w]];
   face_begin.push_back(static_cast<uint32_t>(faces.size()));
   C.cut_target = target_tasks;
   C.cut_walls = std::count(wall_touched.begin(), wall_touched.end(), 1);
@@ -870,10 +1051,11 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
       emit(cell_label(c[1]), {pid[0], pid[2], pid[1]}, src);
     };
     for (int c = 0; c <= rest; ++c) parts[c].cap_triangles = parts[c].mesh.tris.size();
-    size_t f = 0;
     for (uint32_t w = 0; w < W.tris.size(); ++w) {
       if (wall_inside[w]) cap(w, {W.tris[w][0] + pts.nt, W.tris[w][1] + pts.nt, W.tris[w][2] + pts.nt});
-      for (; f < cap_faces.size() && cap_wall[f] == w; ++f) cap(w, cap_faces[f].pid);
+      const uint32_t f = walls.facet[w];
+      if (walls.facets[f].first == w && facet_touched[f])
+        for (uint32_t i = cap_begin[f]; i < cap_begin[f + 1]; ++i) cap(w, cap_faces[i].pid);
     }
     for (int c = 0; c <= rest; ++c) parts[c].cap_triangles = parts[c].mesh.tris.size() - parts[c].cap_triangles;
   }
