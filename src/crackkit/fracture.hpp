@@ -197,7 +197,7 @@ struct FractureStats {
   size_t wall_triangles = 0;      // distinct wall triangles of the placed pattern
   // One-pass split: target x wall pairs whose boxes meet, segments, crossing
   // points, re-triangulated target and wall triangles.
-  size_t pairs = 0, segments = 0, new_points = 0, cut_target = 0, cut_walls = 0;
+  size_t pairs = 0, segments = 0, new_points = 0, cut_target = 0, target_facets = 0, cut_walls = 0;
   int nudges = 0;                 // times the pattern was moved off a special position (docs/fracture.md)
   double seconds_split = 0, seconds_total = 0;
   double seconds_prepare = 0;     // FractureTarget (0 when the caller prepared it)

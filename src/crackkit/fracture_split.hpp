@@ -29,6 +29,9 @@ struct SplitPart {
   // the triangle of volumes[volume].mesh it lies in (a cap; for a
   // keep_inside=false volume the cap is flipped).
   std::vector<int> src;
+  // Per triangle with src >= 0, when not empty: the target triangle each
+  // corner lies in (a facet's triangle spans several; its src is one of them).
+  std::vector<std::array<int, 3>> corner_src;
   size_t cap_triangles = 0;
 };
 
@@ -51,6 +54,20 @@ std::vector<SplitPart> split_by_volumes(const GeoMesh& target, bool target_close
 // The one-pass split (split.cpp): the target cut once against the pattern's
 // walls, each shared wall taken once.
 
+// Planar polygons made of a mesh's triangles, each a disk with every corner
+// on its boundary, cut as one polygon: a crack line crossing an edge inside a
+// facet gets no vertex there.
+struct Facets {
+  struct Facet {
+    std::vector<uint32_t> loop;  // boundary, counter-clockwise about the normal (point ids)
+    std::vector<uint32_t> tris;  // its triangles, ascending
+  };
+  std::vector<Facet> list;
+  std::vector<uint32_t> of;  // per triangle: its facet (UINT32_MAX: none)
+  // Per triangle edge k (corner k -> k+1): its index in the facet's loop, or
+  // -1 when the edge is inside the facet.
+  std::vector<std::array<int32_t, 3>> slot;
+};
 // The pattern's walls: every distinct triangle of the placed volumes once.
 struct Walls {
   GeoMesh mesh;  // oriented outward from cells[t][0]
@@ -61,22 +78,18 @@ struct Walls {
   // Planar facets (find_facets): edge-connected wall triangles that are
   // coplanar in the pattern's own coordinates, have the same cells on each
   // side and form a disk. A crack wall is a vertical extrusion there, so each
-  // of its quads is one facet. The split cuts a facet as one polygon: a crack
-  // line crossing a quad's diagonal gets no vertex there.
-  struct Facet {
-    std::vector<uint32_t> loop;      // boundary, counter-clockwise about the walls' normal (wall point ids)
-    std::vector<uint32_t> interior;  // its vertices inside the disk
-    uint32_t first = 0;              // its lowest wall triangle
-  };
-  std::vector<Facet> facets;
-  std::vector<uint32_t> facet;  // per triangle
-  // Per triangle edge k (corner k -> k+1): its index in the facet's loop, or
-  // -1 when the edge is inside the facet.
-  std::vector<std::array<int32_t, 3>> edge_slot;
+  // of its quads is one facet.
+  Facets facets;
 };
-// Fills walls.facets, facet and edge_slot; `pattern_points`: each wall
-// point's position in pattern space (where coplanarity is decided, exactly).
+// Fills walls.facets; `pattern_points`: each wall point's position in pattern
+// space (where coplanarity is decided, exactly).
 void find_facets(Walls& walls, const std::vector<Vec3>& pattern_points);
+// Per triangle edge (3 t + k) of a target: the edge of the other triangle on
+// it (3 u + j) when exactly two triangles hold the edge, opposite ways, and
+// the four corners are coplanar (exactly, on the doubles); else UINT32_MAX.
+// The caller may clear more (attribute seams): split_by_walls cuts the
+// triangles joined by these edges and by a crack as one polygon.
+std::vector<uint32_t> coplanar_twins(const GeoMesh& g);
 
 // Thrown by split_by_walls when the placed pattern is not in general position
 // with the target (an exact predicate is zero: a vertex on a wall's plane, an
@@ -91,6 +104,7 @@ struct SplitCounts {
   size_t segments = 0;     // target ∩ wall segments
   size_t new_points = 0;   // crossing points
   size_t cut_target = 0;   // target triangles re-triangulated
+  size_t target_facets = 0;  // the polygons they form (a facet: coplanar triangles cut as one)
   size_t cut_walls = 0;    // wall triangles re-triangulated (caps)
 };
 
@@ -108,10 +122,14 @@ struct OnePassTimings {
 // Exact: every decision is an exact orientation predicate on the input
 // doubles (CGAL's filtered Epick predicates); only the crossing points
 // themselves are rounded. Throws NotGeneralPosition (see above).
+// `target_twins` (coplanar_twins, possibly thinned; empty: none): cut
+// target triangles joined across such an edge that a crack crosses are cut
+// as one polygon (a facet), their parts' src its lowest triangle.
 // `threads`: workers for the re-triangulation (0: one per hardware thread);
 // the result is the same whatever the number.
 std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed, bool caps, const Walls& walls,
-                                      unsigned threads = 1, OnePassTimings* timings = nullptr,
+                                      const std::vector<uint32_t>& target_twins, unsigned threads = 1,
+                                      OnePassTimings* timings = nullptr,
                                       SplitCounts* counts = nullptr);
 
 // Whether the target intersects itself (CGAL PMP::does_self_intersect): the

@@ -129,6 +129,53 @@ Vec2 corner_uv(const Mesh& m, uint32_t t, int k, const Placement& pl) {
   return planar_uv({dot(q, pl.axis_x), dot(q, pl.axis_y), dot(q, -pl.direction)}, fn);
 }
 
+// The coplanar twins (coplanar_twins) across which the attributes are one
+// affine field: the same material, the same normal and UV bits at the edge's
+// two corners, and at the far corner the normal and UV that t's corners
+// extrapolate to (a UV-less target: the same planar projection). A crack
+// crossing such an edge cuts both triangles as one polygon; each corner of
+// its new triangles still takes its attributes from the triangle it lies in,
+// and across a new triangle the GPU's interpolation differs from the old
+// piecewise one by no more than these tolerances: 1e-6 for the unit
+// normal, 1e-5 of the UVs' size (the precision OBJ files print them with).
+std::vector<uint32_t> seamless_twins(const Mesh& m, const GeoMesh& geo, const std::vector<std::array<Vec3, 3>>& cn) {
+  std::vector<uint32_t> twin = coplanar_twins(geo);
+  auto material = [&](uint32_t t) { return m.tri_material.empty() ? 0 : m.tri_material[t]; };
+  auto same = [](auto a, auto b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  auto axis = [&](uint32_t t) {  // planar_uv's choice
+    const auto& tr = m.triangles[t];
+    Vec3 n = tri_normal_raw(m.positions[tr[0]], m.positions[tr[1]], m.positions[tr[2]]);
+    double ax = std::abs(n.x), ay = std::abs(n.y), az = std::abs(n.z);
+    return az >= ax && az >= ay ? 2 : ax >= ay ? 0 : 1;
+  };
+  for (uint32_t tk = 0; tk < twin.size(); ++tk) {
+    const uint32_t uj = twin[tk];
+    if (uj == UINT32_MAX) continue;
+    const uint32_t t = tk / 3, u = uj / 3;
+    const int k = static_cast<int>(tk % 3), j = static_cast<int>(uj % 3), k1 = (k + 1) % 3, j1 = (j + 1) % 3,
+              j2 = (j + 2) % 3;
+    const auto &tt = m.triangles[t], &ut = m.triangles[u];
+    // t's corner k is u's corner j + 1, t's k + 1 is u's j.
+    bool ok = material(t) == material(u) && same(cn[t][k], cn[u][j1]) && same(cn[t][k1], cn[u][j]);
+    Vec3 l = barycentric(m.positions[ut[j2]], m.positions[tt[0]], m.positions[tt[1]], m.positions[tt[2]]);
+    Vec3 n = normalized(cn[t][0] * l.x + cn[t][1] * l.y + cn[t][2] * l.z);
+    ok = ok && length(n - normalized(cn[u][j2])) <= 1e-6;
+    if (m.has_uvs()) {
+      Vec2 a = m.uvs[tt[k]], b = m.uvs[tt[k1]], far = m.uvs[ut[j2]];
+      Vec2 e = m.uvs[tt[0]] * l.x + m.uvs[tt[1]] * l.y + m.uvs[tt[2]] * l.z;
+      double scale = 1 + std::max({std::abs(far.x), std::abs(far.y), std::abs(e.x), std::abs(e.y)});
+      ok = ok && same(a, m.uvs[ut[j1]]) && same(b, m.uvs[ut[j]]) && std::abs(e.x - far.x) <= 1e-5 * scale &&
+           std::abs(e.y - far.y) <= 1e-5 * scale;
+    } else {
+      ok = ok && axis(t) == axis(u);
+    }
+    if (!ok) twin[tk] = UINT32_MAX;
+  }
+  for (uint32_t tk = 0; tk < twin.size(); ++tk)  // both ways or neither
+    if (twin[tk] != UINT32_MAX && twin[twin[tk]] != tk) twin[tk] = UINT32_MAX;
+  return twin;
+}
+
 }  // namespace
 
 // What fracture() needs of a target whatever the pattern and placement.
@@ -136,6 +183,7 @@ struct FractureTarget::Data {
   const Mesh* mesh = nullptr;
   GeoMesh geo;                                  // welded by position
   std::vector<std::array<Vec3, 3>> corner_normal;
+  std::vector<uint32_t> twins;  // seamless_twins: triangles a crack cuts as one polygon
   bool closed = false;
   Bounds bounds;
 };
@@ -155,6 +203,7 @@ FractureTarget::FractureTarget(const Mesh& mesh) {
   if (d->closed && geo_volume(d->geo) < 0)
     fail_input("", "the target is closed but inside out (negative volume): flip its triangles first");
   d->corner_normal = corner_normals(mesh, d->geo);
+  d->twins = seamless_twins(mesh, d->geo, d->corner_normal);
   d->bounds = bounds_of(d->geo.points);
   data_ = std::move(d);
 }
@@ -218,17 +267,18 @@ Work attribute(const SplitPart& part, const std::vector<uint32_t>& tris, const S
     int s = part.src[t];
     std::array<uint32_t, 3> o{};
     if (s >= 0) {
-      const auto& st = src.mesh->triangles[s];
-      Vec3 a = src.mesh->positions[st[0]], b = src.mesh->positions[st[1]], c = src.mesh->positions[st[2]];
       int mat = src.mesh->tri_material.empty() ? 0 : src.mesh->tri_material[s];
       for (int k = 0; k < 3; ++k) {
+        const int cs = part.corner_src.empty() ? s : part.corner_src[t][k];  // the triangle the corner lies in
+        const auto& st = src.mesh->triangles[cs];
+        Vec3 a = src.mesh->positions[st[0]], b = src.mesh->positions[st[1]], c = src.mesh->positions[st[2]];
         Vec3 p = part.mesh.points[tr[k]];
         // A corner of the source triangle (most vertices: the uncut surface)
         // has the barycentrics the general formula would give it exactly.
         Vec3 l = p == a ? Vec3{1, 0, 0} : p == b ? Vec3{0, 1, 0} : p == c ? Vec3{0, 0, 1} : barycentric(p, a, b, c);
-        Vec3 n = normalized(src.corner_normal[s][0] * l.x + src.corner_normal[s][1] * l.y + src.corner_normal[s][2] * l.z);
-        Vec2 uv = corner_uv(*src.mesh, s, 0, pl) * l.x + corner_uv(*src.mesh, s, 1, pl) * l.y +
-                  corner_uv(*src.mesh, s, 2, pl) * l.z;
+        Vec3 n = normalized(src.corner_normal[cs][0] * l.x + src.corner_normal[cs][1] * l.y + src.corner_normal[cs][2] * l.z);
+        Vec2 uv = corner_uv(*src.mesh, cs, 0, pl) * l.x + corner_uv(*src.mesh, cs, 1, pl) * l.y +
+                  corner_uv(*src.mesh, cs, 2, pl) * l.z;
         o[k] = vertex(tr[k], mat, n, uv);
       }
       out.tri_material.push_back(mat);
@@ -816,7 +866,7 @@ FractureResult fracture(const FractureTarget& prepared, const Pattern& pattern, 
       SplitCounts ct;
       if (overlap(tb, pb)) {
         try {
-          parts = split_by_walls(src.geo, closed, opt.caps, walls, opt.threads, &tm, &ct);
+          parts = split_by_walls(src.geo, closed, opt.caps, walls, src.twins, opt.threads, &tm, &ct);
         } catch (const NotGeneralPosition& e) {
           if (attempt < kMaxNudges) continue;
           if (self_intersects(src.geo))
@@ -829,7 +879,7 @@ FractureResult fracture(const FractureTarget& prepared, const Pattern& pattern, 
       st.seconds_select = tm.select, st.seconds_intersect = tm.intersect, st.seconds_triangulate = tm.triangulate;
       st.seconds_label = tm.label, st.seconds_assemble = tm.assemble;
       st.pairs = ct.pairs, st.segments = ct.segments, st.new_points = ct.new_points;
-      st.cut_target = ct.cut_target, st.cut_walls = ct.cut_walls;
+      st.cut_target = ct.cut_target, st.target_facets = ct.target_facets, st.cut_walls = ct.cut_walls;
     }
     auto tpc = Clock::now();
     size_t hit = 0;

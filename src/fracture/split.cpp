@@ -45,6 +45,7 @@
 #include <memory>
 #include <numeric>
 #include <span>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "crackkit/fracture_split.hpp"
@@ -511,125 +512,130 @@ bool inside_target(const GeoMesh& g, Vec3 p) {
 
 }  // namespace
 
-void find_facets(Walls& walls, const std::vector<Vec3>& pp) {
-  const GeoMesh& g = walls.mesh;
-  const uint32_t n = static_cast<uint32_t>(g.tris.size());
-  auto key = [](uint32_t a, uint32_t b) { return (static_cast<uint64_t>(a) << 32) | b; };
-  // Every directed edge with its triangle edge (3 t + k), and how many
-  // triangles hold each undirected edge (three or more where cracks meet).
-  std::vector<std::pair<uint64_t, uint32_t>> half;
-  half.reserve(3 * size_t{n});
-  for (uint32_t t = 0; t < n; ++t)
-    for (int k = 0; k < 3; ++k) half.emplace_back(key(g.tris[t][k], g.tris[t][(k + 1) % 3]), 3 * t + k);
-  std::sort(half.begin(), half.end());
-  std::vector<uint64_t> undirected(half.size());
-  for (size_t i = 0; i < half.size(); ++i) {
-    uint32_t a = static_cast<uint32_t>(half[i].first >> 32), b = static_cast<uint32_t>(half[i].first);
-    undirected[i] = key(std::min(a, b), std::max(a, b));
-  }
-  std::sort(undirected.begin(), undirected.end());
-  auto holders = [&](uint32_t a, uint32_t b) {
-    auto r = std::equal_range(undirected.begin(), undirected.end(), key(std::min(a, b), std::max(a, b)));
-    return r.second - r.first;
-  };
-  auto opposite = [&](uint32_t a, uint32_t b) -> int64_t {  // the triangle edge b -> a, if it is the only one
-    auto r = std::equal_range(half.begin(), half.end(), std::make_pair(key(b, a), 0u),
-                              [](const auto& x, const auto& y) { return x.first < y.first; });
-    return r.second - r.first == 1 ? static_cast<int64_t>(r.first->second) : -1;
-  };
-  // Joined across an edge held by exactly two triangles, opposite ways, with
-  // the same cells, whose four corners are coplanar in pattern space.
-  std::vector<uint32_t> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  std::vector<uint8_t> inside(3 * size_t{n}, 0);  // triangle edge k joins two triangles of one facet
-  for (uint32_t t = 0; t < n; ++t)
-    for (int k = 0; k < 3; ++k) {
-      uint32_t a = g.tris[t][k], b = g.tris[t][(k + 1) % 3];
-      int64_t o = opposite(a, b);
-      if (o < 0 || holders(a, b) != 2) continue;
-      uint32_t u = static_cast<uint32_t>(o / 3);
-      if (u <= t || walls.cells[u] != walls.cells[t]) continue;
-      uint32_t c = g.tris[t][(k + 2) % 3], d = g.tris[u][(o % 3 + 2) % 3];
-      if (orient(pp[a], pp[b], pp[c], pp[d]) != 0) continue;
-      inside[3 * t + k] = inside[o] = 1;
-      uint32_t x = find(t), y = find(u);
-      if (x != y) parent[std::max(x, y)] = std::min(x, y);
-    }
-  walls.facets.clear();
-  walls.facet.assign(n, UINT32_MAX);
-  walls.edge_slot.assign(n, {0, 1, 2});
-  std::vector<std::vector<uint32_t>> members;
-  std::vector<uint32_t> index_of(n, UINT32_MAX);
-  for (uint32_t t = 0; t < n; ++t) {
-    uint32_t r = find(t);
-    if (index_of[r] == UINT32_MAX) index_of[r] = static_cast<uint32_t>(members.size()), members.emplace_back();
-    members[index_of[r]].push_back(t);
-  }
-  auto single = [&](uint32_t t) {
-    walls.facet[t] = static_cast<uint32_t>(walls.facets.size());
-    walls.edge_slot[t] = {0, 1, 2};
-    walls.facets.push_back({{g.tris[t][0], g.tris[t][1], g.tris[t][2]}, {}, t});
-  };
-  for (const auto& tris : members) {
-    if (tris.size() == 1) {
-      single(tris[0]);
-      continue;
-    }
-    // The boundary must be one loop and the facet a disk (V - E + F = 1);
-    // anything else is cut triangle by triangle.
-    std::vector<std::array<uint32_t, 3>> bound;  // (from, to, 3 t + k)
-    std::vector<uint32_t> verts;
-    size_t inner_edges = 0;
-    for (uint32_t t : tris)
+namespace {
+
+// Facets grown over the triangles `member` marks, joined where `twin`
+// (3 t + k -> 3 u + j, or UINT32_MAX) allows: from the lowest free triangle,
+// breadth first, a neighbour across a twin edge joins when its third corner
+// is new to the facet. So a facet is a tree of triangles, a disk whose
+// corners all lie on its boundary, one simple loop; a triangle whose corner
+// is already there (a fan closing, a loop of cracks round a vertex) starts
+// another facet.
+template <class Twin>
+void grow_facets(const GeoMesh& g, const std::vector<uint8_t>& member, Twin&& twin, Facets& out) {
+  out.list.clear();
+  out.of.assign(g.tris.size(), UINT32_MAX);
+  out.slot.resize(g.tris.size());
+  std::vector<uint32_t> stamp(g.points.size(), UINT32_MAX);  // the facet a point is a corner of
+  std::vector<uint32_t> queue;
+  std::vector<uint32_t> joined;                // triangle edges inside the facet
+  std::vector<std::array<uint32_t, 3>> bound;  // (from, to, 3 t + k)
+  for (uint32_t t0 = 0; t0 < g.tris.size(); ++t0) {
+    if (!member[t0] || out.of[t0] != UINT32_MAX) continue;
+    const uint32_t id = static_cast<uint32_t>(out.list.size());
+    Facets::Facet f;
+    queue.assign(1, t0);
+    joined.clear();
+    out.of[t0] = id;
+    for (uint32_t v : g.tris[t0]) stamp[v] = id;
+    for (size_t qi = 0; qi < queue.size(); ++qi) {
+      const uint32_t q = queue[qi];
       for (int k = 0; k < 3; ++k) {
-        verts.push_back(g.tris[t][k]);
-        if (inside[3 * t + k]) ++inner_edges;
-        else bound.push_back({g.tris[t][k], g.tris[t][(k + 1) % 3], 3 * t + static_cast<uint32_t>(k)});
+        const uint32_t uj = twin(3 * q + static_cast<uint32_t>(k));
+        if (uj == UINT32_MAX) continue;
+        const uint32_t u = uj / 3, far = g.tris[u][(uj % 3 + 2) % 3];
+        if (!member[u] || out.of[u] != UINT32_MAX || stamp[far] == id) continue;
+        out.of[u] = id;
+        stamp[far] = id;
+        joined.push_back(3 * q + static_cast<uint32_t>(k));
+        joined.push_back(uj);
+        queue.push_back(u);
       }
-    std::sort(verts.begin(), verts.end());
-    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-    std::sort(bound.begin(), bound.end());
-    bool disk = static_cast<int64_t>(verts.size()) - static_cast<int64_t>(inner_edges / 2 + bound.size()) +
-                    static_cast<int64_t>(tris.size()) == 1;
-    for (size_t i = 1; i < bound.size() && disk; ++i) disk = bound[i][0] != bound[i - 1][0];
-    Walls::Facet f;
-    f.first = tris[0];
-    std::vector<std::pair<uint32_t, int32_t>> slots;  // (3 t + k, loop index)
-    if (disk) {
-      auto next = [&](uint32_t v) {
-        auto it = std::lower_bound(bound.begin(), bound.end(), std::array<uint32_t, 3>{v, 0, 0});
-        return it != bound.end() && (*it)[0] == v ? &*it : nullptr;
-      };
-      const std::array<uint32_t, 3>* e = &bound[0];
-      while (disk && f.loop.size() < bound.size()) {
-        slots.emplace_back((*e)[2], static_cast<int32_t>(f.loop.size()));
-        f.loop.push_back((*e)[0]);
-        e = next((*e)[1]);
-        disk = e != nullptr;
-      }
-      disk = disk && f.loop.size() == bound.size() && e == &bound[0];
     }
-    if (!disk) {
-      for (uint32_t t : tris) single(t);
+    std::sort(queue.begin(), queue.end());
+    f.tris = queue;
+    if (f.tris.size() == 1) {
+      out.slot[t0] = {0, 1, 2};
+      f.loop = {g.tris[t0][0], g.tris[t0][1], g.tris[t0][2]};
+      out.list.push_back(std::move(f));
       continue;
     }
-    std::vector<uint32_t> loop_sorted = f.loop;
-    std::sort(loop_sorted.begin(), loop_sorted.end());
-    for (uint32_t v : verts)
-      if (!std::binary_search(loop_sorted.begin(), loop_sorted.end(), v)) f.interior.push_back(v);
-    const uint32_t id = static_cast<uint32_t>(walls.facets.size());
-    for (uint32_t t : tris) walls.facet[t] = id, walls.edge_slot[t] = {-1, -1, -1};
-    for (auto [tk, i] : slots) walls.edge_slot[tk / 3][tk % 3] = i;
-    walls.facets.push_back(std::move(f));
+    std::sort(joined.begin(), joined.end());
+    bound.clear();
+    for (uint32_t t : f.tris) {
+      out.slot[t] = {-1, -1, -1};
+      for (uint32_t k = 0; k < 3; ++k)
+        if (!std::binary_search(joined.begin(), joined.end(), 3 * t + k))
+          bound.push_back({g.tris[t][k], g.tris[t][(k + 1) % 3], 3 * t + k});
+    }
+    std::sort(bound.begin(), bound.end());  // one edge from each corner: a simple loop
+    const std::array<uint32_t, 3>* e = &bound[0];
+    do {
+      out.slot[(*e)[2] / 3][(*e)[2] % 3] = static_cast<int32_t>(f.loop.size());
+      f.loop.push_back((*e)[0]);
+      e = &*std::lower_bound(bound.begin(), bound.end(), std::array<uint32_t, 3>{(*e)[1], 0, 0});
+    } while (e != &bound[0] && f.loop.size() <= bound.size());
+    out.list.push_back(std::move(f));
   }
 }
 
+// Per directed edge (a << 32 | b), sorted, with its triangle edge 3 t + k.
+std::vector<std::pair<uint64_t, uint32_t>> half_edges(const GeoMesh& g) {
+  std::vector<std::pair<uint64_t, uint32_t>> half;
+  half.reserve(3 * g.tris.size());
+  for (uint32_t t = 0; t < g.tris.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      half.emplace_back((static_cast<uint64_t>(g.tris[t][k]) << 32) | g.tris[t][(k + 1) % 3], 3 * t + k);
+  std::sort(half.begin(), half.end());
+  return half;
+}
+
+// Per triangle edge: the one triangle edge on it the other way when exactly
+// two triangles hold it, and `join(t, k, u, j)` says so (the edge is t's
+// corner k -> k+1, u's corner j -> j+1); else UINT32_MAX.
+template <class Join>
+std::vector<uint32_t> twins_where(const GeoMesh& g, Join&& join) {
+  auto half = half_edges(g);
+  std::vector<uint32_t> twin(half.size(), UINT32_MAX);
+  auto count = [&](uint64_t key) {
+    auto r = std::equal_range(half.begin(), half.end(), std::make_pair(key, 0u),
+                              [](const auto& x, const auto& y) { return x.first < y.first; });
+    return std::make_pair(r.first, r.second - r.first);
+  };
+  for (size_t i = 0; i < half.size(); ++i) {
+    uint32_t a = static_cast<uint32_t>(half[i].first >> 32), b = static_cast<uint32_t>(half[i].first);
+    auto [same, ns] = count(half[i].first);
+    auto [other, no] = count((static_cast<uint64_t>(b) << 32) | a);
+    if (ns != 1 || no != 1) continue;
+    uint32_t tk = half[i].second, uj = other->second;
+    if (join(tk / 3, static_cast<int>(tk % 3), uj / 3, static_cast<int>(uj % 3))) twin[tk] = uj;
+  }
+  return twin;
+}
+
+}  // namespace
+
+void find_facets(Walls& walls, const std::vector<Vec3>& pp) {
+  const GeoMesh& g = walls.mesh;
+  // Joined across an edge held by exactly two triangles, opposite ways, with
+  // the same cells, whose four corners are coplanar in pattern space.
+  std::vector<uint32_t> twin = twins_where(g, [&](uint32_t t, int k, uint32_t u, int j) {
+    if (walls.cells[u] != walls.cells[t]) return false;
+    const auto &a = g.tris[t], &b = g.tris[u];
+    return orient(pp[a[k]], pp[a[(k + 1) % 3]], pp[a[(k + 2) % 3]], pp[b[(j + 2) % 3]]) == 0;
+  });
+  grow_facets(g, std::vector<uint8_t>(g.tris.size(), 1), [&](uint32_t tk) { return twin[tk]; }, walls.facets);
+}
+
+std::vector<uint32_t> coplanar_twins(const GeoMesh& g) {
+  return twins_where(g, [&](uint32_t t, int k, uint32_t u, int j) {
+    const auto &a = g.tris[t], &b = g.tris[u];
+    return orient(g.points[a[k]], g.points[a[(k + 1) % 3]], g.points[a[(k + 2) % 3]], g.points[b[(j + 2) % 3]]) == 0;
+  });
+}
+
 std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed, bool caps, const Walls& walls,
-                                      unsigned threads, OnePassTimings* timings, SplitCounts* counts) {
+                                      const std::vector<uint32_t>& target_twins, unsigned threads, OnePassTimings* timings, SplitCounts* counts) {
   OnePassTimings tm_local;
   SplitCounts ct_local;
   OnePassTimings& T = timings ? *timings : tm_local;
@@ -816,10 +822,32 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   C.new_points = pts.fresh.size();
   T.intersect += secs(t1);
 
-  // 3. Every cut triangle (target, and wall when caps are wanted)
+  // 3. Target facets: the cut triangles joined across a coplanar edge
+  // (target_twins) that a crack crosses. Each is cut as one polygon, so the
+  // crossing point on that edge is no vertex of the result.
+  auto t2 = Clock::now();
+  Facets tf;
+  {
+    std::vector<uint8_t> cut(target.tris.size(), 0), crossed;  // crossed: a twin edge a crack crosses
+    for (const Segment& sg : segs) cut[sg.t] = 1;
+    if (!target_twins.empty()) {
+      crossed.assign(3 * target.tris.size(), 0);
+      for (const Segment& sg : segs)
+        for (const End* e : {&sg.start, &sg.end})
+          if (e->tedge >= 0) crossed[3 * size_t{sg.t} + e->tedge] = 1;
+    }
+    grow_facets(target, cut, [&](uint32_t tk) { return crossed.empty() || !crossed[tk] ? UINT32_MAX : target_twins[tk]; }, tf);
+  }
+  // A crossing point inside a facet (target or wall) is no vertex of the
+  // result: the two segments that meet there (one ends, the other starts,
+  // both between the same cells) become one.
+  auto dropped = [&](const Segment& sg, const End& e) {
+    return e.wedge >= 0 ? walls.facets.slot[sg.w][e.wedge] < 0 : tf.slot[sg.t][e.tedge] < 0;
+  };
+
+  // 4. Every cut facet (target, and wall when caps are wanted)
   // re-triangulated, its faces labelled: independent tasks, spread over the
   // workers, merged in task order.
-  auto t2 = Clock::now();
   auto sort_edge = [&](std::vector<uint32_t>& e, bool reversed) {
     std::sort(e.begin(), e.end(), [&](uint32_t a, uint32_t b) {
       double pa = pts.param[a - pts.nt - pts.nw], pb = pts.param[b - pts.nt - pts.nw];
@@ -835,42 +863,35 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   };
   struct Task {
     bool wall;
-    uint32_t tri;          // target triangle, or wall facet
+    uint32_t facet;        // of the target or of the walls
     size_t begin, end;     // its segments: segs[order[begin..end)]
     std::vector<Retriangulator::Face> faces;
     std::vector<int> corner_label;
+    std::vector<std::array<int, 3>> corner_src;  // a target facet of several triangles: per face (SplitPart)
   };
-  std::vector<uint32_t> order(segs.size());  // segments by target triangle (as made), then by wall facet
-  std::iota(order.begin(), order.end(), 0);
+  // Segments by target facet, then (caps) by wall facet; facets in order.
+  std::vector<uint32_t> order;
+  order.reserve(2 * segs.size());
   std::vector<Task> tasks;
-  for (size_t i = 0; i < segs.size();) {
-    size_t j = i;
-    while (j < segs.size() && segs[j].t == segs[i].t) ++j;
-    tasks.push_back({false, segs[i].t, i, j, {}, {}});
-    i = j;
-  }
-  const size_t target_tasks = tasks.size();
-  if (caps) {
-    std::vector<uint32_t> by_facet(segs.size());
-    std::iota(by_facet.begin(), by_facet.end(), 0);
-    std::stable_sort(by_facet.begin(), by_facet.end(),
-                     [&](uint32_t a, uint32_t b) { return walls.facet[segs[a].w] < walls.facet[segs[b].w]; });
-    order.insert(order.end(), by_facet.begin(), by_facet.end());
-    for (size_t i = segs.size(); i < order.size();) {
+  auto add_tasks = [&](bool wall, auto&& facet_of) {
+    size_t base = order.size();
+    for (uint32_t i = 0; i < segs.size(); ++i) order.push_back(i);
+    std::stable_sort(order.begin() + base, order.end(),
+                     [&](uint32_t a, uint32_t b) { return facet_of(segs[a]) < facet_of(segs[b]); });
+    for (size_t i = base; i < order.size();) {
       size_t j = i;
-      const uint32_t f = walls.facet[segs[order[i]].w];
-      while (j < order.size() && walls.facet[segs[order[j]].w] == f) ++j;
-      tasks.push_back({true, f, i, j, {}, {}});
+      const uint32_t f = facet_of(segs[order[i]]);
+      while (j < order.size() && facet_of(segs[order[j]]) == f) ++j;
+      tasks.push_back({wall, f, i, j, {}, {}, {}});
       i = j;
     }
-  }
+  };
+  add_tasks(false, [&](const Segment& sg) { return tf.of[sg.t]; });
+  const size_t target_tasks = tasks.size();
+  if (caps) add_tasks(true, [&](const Segment& sg) { return walls.facets.of[sg.w]; });
   std::vector<std::unique_ptr<Retriangulator>> workers(worker_count(threads));
   std::vector<size_t> cost(tasks.size());  // a wall's triangulation grows with its points
   for (size_t i = 0; i < tasks.size(); ++i) cost[i] = (tasks[i].end - tasks[i].begin) * (tasks[i].wall ? 4 : 1);
-  // A Y point on an edge inside a wall facet is no vertex of the result: the
-  // two segments that meet there (one ends, the other starts, both between
-  // the same cells) become one.
-  auto dropped = [&](const Segment& sg, const End& e) { return e.wedge >= 0 && walls.edge_slot[sg.w][e.wedge] < 0; };
   parallel_for_costliest_first(cost, threads, [&](size_t ti, unsigned worker) {
     auto& retri = workers[worker];
     if (!retri) retri = std::make_unique<Retriangulator>(pts);
@@ -878,6 +899,7 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     std::vector<std::vector<uint32_t>> on_edge;
     std::vector<uint32_t> inner;
     std::vector<std::array<int, 4>> sides;
+    std::vector<std::pair<uint32_t, uint32_t>> end_tri;  // (kept crossing point, the target triangle it lies in)
     // The task's points (on the polygon's edge k, in order from corner k, or
     // inside) and its segments with the labels left and right of them, the
     // segments through dropped points joined. `slot`: the polygon edge an
@@ -890,6 +912,7 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
         const Segment& sg = segs[order[s]];
         for (const End* e : {&sg.start, &sg.end}) {
           if (dropped(sg, *e)) continue;
+          end_tri.emplace_back(e->pid, sg.t);
           int k = slot(sg, *e);
           if (k >= 0) on_edge[k].push_back(e->pid);
           else inner.push_back(e->pid);
@@ -906,11 +929,13 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
         return;
       }
       std::sort(from_dropped.begin(), from_dropped.end());
+      for (size_t i = 1; i < from_dropped.size(); ++i)
+        if (from_dropped[i].first == from_dropped[i - 1].first) special("two segments start at one crossing point");
+      std::vector<char> starts_dropped(raw.size(), 0);
+      for (auto [pid, i] : from_dropped) starts_dropped[i] = 1;
       size_t joined = 0;
-      std::vector<char> is_dropped_start(raw.size(), 0);
-      for (auto [pid, i] : from_dropped) is_dropped_start[i] = 1;
       for (size_t i = 0; i < raw.size(); ++i) {
-        if (is_dropped_start[i]) continue;
+        if (starts_dropped[i]) continue;
         std::array<int, 4> s = raw[i];
         for (;;) {
           uint32_t e = static_cast<uint32_t>(s[1]);
@@ -918,71 +943,96 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
           if (it == from_dropped.end() || it->first != e) break;  // s ends at a kept point
           const auto& nx = raw[it->second];
           if (nx[2] != s[2] || nx[3] != s[3] || ++joined > from_dropped.size())
-            special("segments through a wall facet's inner edge disagree");
+            special("segments through a facet's inner edge disagree");
           s[1] = nx[1];
         }
         sides.push_back(s);
       }
-      if (joined != from_dropped.size()) special("a cut loop lies inside a wall facet");
+      if (joined != from_dropped.size()) special("a cut loop lies inside a facet");
+    };
+    // The polygon's points as pids (wall points follow the target's).
+    auto run = [&](const Facets::Facet& fc, uint32_t offset) {
+      std::vector<uint32_t> corners(fc.loop.size());
+      for (size_t i = 0; i < corners.size(); ++i) corners[i] = fc.loop[i] + offset;
+      task.corner_label.resize(corners.size());
+      retri->run(corners, on_edge, inner, sides, task.faces, task.corner_label);
     };
     if (!task.wall) {
-      const auto& tt = target.tris[task.tri];
+      const Facets::Facet& fc = tf.list[task.facet];
       // Left of start -> end, seen from t's outside: the wall's back (its own cell).
       gather(
-          task, tt, [](const Segment&, const End& e) { return static_cast<int>(e.tedge); },
+          task, fc.loop, [&](const Segment& sg, const End& e) { return e.tedge >= 0 ? tf.slot[sg.t][e.tedge] : -1; },
           [&](const Segment& sg) {
             const auto& c = walls.cells[sg.w];
             return std::array<int, 2>{cell_label(c[0]), cell_label(c[1])};
           });
-      std::array<std::vector<uint32_t>, 3> edges3{std::move(on_edge[0]), std::move(on_edge[1]), std::move(on_edge[2])};
-      std::array<int, 3> corner3;
-      if (!retri->run_one_segment(tt, edges3, inner, sides, task.faces, corner3))
-        retri->run(tt, edges3, inner, sides, task.faces, corner3);
-      task.corner_label.assign(corner3.begin(), corner3.end());
+      if (fc.loop.size() == 3) {
+        std::array<uint32_t, 3> tri{fc.loop[0], fc.loop[1], fc.loop[2]};
+        std::array<std::vector<uint32_t>, 3> edges3{std::move(on_edge[0]), std::move(on_edge[1]),
+                                                    std::move(on_edge[2])};
+        std::array<int, 3> corner3;
+        if (!retri->run_one_segment(tri, edges3, inner, sides, task.faces, corner3))
+          retri->run(tri, edges3, inner, sides, task.faces, corner3);
+        task.corner_label.assign(corner3.begin(), corner3.end());
+      } else {
+        run(fc, 0);
+        // Each corner's target triangle: a crossing point's from its
+        // segment, a vertex's from the facet's triangles.
+        for (uint32_t t : fc.tris)
+          for (uint32_t v : target.tris[t]) end_tri.emplace_back(v, t);
+        std::sort(end_tri.begin(), end_tri.end());
+        auto tri_of = [&](uint32_t pid) {
+          return static_cast<int>(
+              std::lower_bound(end_tri.begin(), end_tri.end(), std::make_pair(pid, 0u))->second);
+        };
+        task.corner_src.reserve(task.faces.size());
+        for (const auto& f : task.faces) task.corner_src.push_back({tri_of(f.pid[0]), tri_of(f.pid[1]), tri_of(f.pid[2])});
+      }
     } else {
-      const Walls::Facet& fc = walls.facets[task.tri];
+      const Facets::Facet& fc = walls.facets.list[task.facet];
       // Left of start -> end, seen from w's front: outside the target.
       gather(
           task, fc.loop,
-          [&](const Segment& sg, const End& e) { return e.wedge >= 0 ? walls.edge_slot[sg.w][e.wedge] : -1; },
+          [&](const Segment& sg, const End& e) { return e.wedge >= 0 ? walls.facets.slot[sg.w][e.wedge] : -1; },
           [](const Segment&) { return std::array<int, 2>{0, 1}; });
-      std::vector<uint32_t> corners(fc.loop.size());
-      for (size_t i = 0; i < corners.size(); ++i) corners[i] = fc.loop[i] + pts.nt;
-      for (uint32_t v : fc.interior) inner.push_back(v + pts.nt);
-      task.corner_label.resize(corners.size());
-      retri->run(corners, on_edge, inner, sides, task.faces, task.corner_label);
+      run(fc, pts.nt);
       // Keep the inside faces only.
       std::erase_if(task.faces, [](const Retriangulator::Face& f) { return f.label != 1; });
     }
   });
+  std::vector<uint32_t> face_begin(tf.list.size() + 1, 0);  // per target facet, into faces
   std::vector<Retriangulator::Face> faces;
-  std::vector<uint32_t> face_begin;  // per cut target triangle, into faces (in target order)
+  std::vector<std::array<int, 3>> face_src;  // per face of faces: its corners' target triangles
   std::vector<char> touched(target.tris.size(), 0);
   std::vector<int> vlabel(target.points.size(), INT32_MIN);
-  std::vector<uint32_t> cap_begin(walls.facets.size() + 1, 0);  // per facet, into cap_faces
+  std::vector<uint32_t> cap_begin(walls.facets.list.size() + 1, 0);  // per wall facet, into cap_faces
   std::vector<Retriangulator::Face> cap_faces;
-  std::vector<char> wall_touched(W.tris.size(), 0), facet_touched(walls.facets.size(), 0);
+  std::vector<char> wall_touched(W.tris.size(), 0), facet_touched(walls.facets.list.size(), 0);
   std::vector<int> wlabel(W.points.size(), INT32_MIN);  // 1 inside the target, 0 outside
   for (size_t ti = 0; ti < tasks.size(); ++ti) {
     Task& task = tasks[ti];
+    const Facets::Facet& fc = (task.wall ? walls.facets.list : tf.list)[task.facet];
+    auto& into = task.wall ? cap_faces : faces;
+    auto& begin = task.wall ? cap_begin : face_begin;
+    begin[task.facet] = static_cast<uint32_t>(into.size());  // facets come in order
+    into.insert(into.end(), task.faces.begin(), task.faces.end());
+    begin[task.facet + 1] = static_cast<uint32_t>(into.size());
     if (!task.wall) {
-      const auto& tt = target.tris[task.tri];
-      face_begin.push_back(static_cast<uint32_t>(faces.size()));
-      faces.insert(faces.end(), task.faces.begin(), task.faces.end());
-      for (int k = 0; k < 3; ++k) set_corner(vlabel, tt[k], task.corner_label[k]);
-      touched[task.tri] = 1;
-    } else {
-      const Walls::Facet& fc = walls.facets[task.tri];
-      cap_begin[task.tri] = static_cast<uint32_t>(cap_faces.size());  // facets come in order
-      cap_faces.insert(cap_faces.end(), task.faces.begin(), task.faces.end());
-      cap_begin[task.tri + 1] = static_cast<uint32_t>(cap_faces.size());
-      for (size_t k = 0; k < fc.loop.size(); ++k) set_corner(wlabel, fc.loop[k], task.corner_label[k]);
-      facet_touched[task.tri] = 1;
+      if (task.corner_src.empty()) {
+        const int t = static_cast<int>(fc.tris[0]);
+        face_src.resize(faces.size(), {t, t, t});
+      } else {
+        face_src.insert(face_src.end(), task.corner_src.begin(), task.corner_src.end());
+      }
     }
+    for (size_t k = 0; k < fc.loop.size(); ++k) set_corner(task.wall ? wlabel : vlabel, fc.loop[k], task.corner_label[k]);
+    if (task.wall) facet_touched[task.facet] = 1;
+    else
+      for (uint32_t t : fc.tris) touched[t] = 1;
   }
-  for (uint32_t w = 0; w < W.tris.size(); ++w) wall_touched[w] = facet_touched[walls.facet[w]];
-  face_begin.push_back(static_cast<uint32_t>(faces.size()));
-  C.cut_target = target_tasks;
+  for (uint32_t w = 0; w < W.tris.size(); ++w) wall_touched[w] = facet_touched[walls.facets.of[w]];
+  C.cut_target = std::count(touched.begin(), touched.end(), 1);
+  C.target_facets = target_tasks;
   C.cut_walls = std::count(wall_touched.begin(), wall_touched.end(), 1);
   T.triangulate += secs(t2);
 
@@ -1029,32 +1079,35 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   std::vector<SplitPart> parts(rest + 1);
   for (int c = 0; c <= rest; ++c) parts[c].volume = c;
   std::vector<uint32_t> local(pts.size(), kNone);
-  auto emit = [&](int label, std::array<uint32_t, 3> pid, int src) {
+  auto emit = [&](int label, std::array<uint32_t, 3> pid, int src, std::array<int, 3> corner_src) {
     SplitPart& p = parts[label];
     p.mesh.tris.push_back(pid);  // point ids for now; made local below
     p.src.push_back(src);
+    p.corner_src.push_back(corner_src);
   };
-  size_t ci = 0;
   for (uint32_t t = 0; t < target.tris.size(); ++t) {
     if (!touched[t]) {
-      emit(tlabel[t], target.tris[t], static_cast<int>(t));
+      const int s = static_cast<int>(t);
+      emit(tlabel[t], target.tris[t], s, {s, s, s});
       continue;
     }
-    for (uint32_t f = face_begin[ci]; f < face_begin[ci + 1]; ++f) emit(faces[f].label, faces[f].pid, static_cast<int>(t));
-    ++ci;
+    const uint32_t f = tf.of[t];
+    if (tf.list[f].tris[0] == t)  // a facet's faces in place of its lowest triangle, their src
+      for (uint32_t i = face_begin[f]; i < face_begin[f + 1]; ++i)
+        emit(faces[i].label, faces[i].pid, static_cast<int>(t), face_src[i]);
   }
   if (caps) {
     auto cap = [&](uint32_t w, std::array<uint32_t, 3> pid) {
       const auto& c = walls.cells[w];
       int src = -(1 + static_cast<int>(w));
-      emit(cell_label(c[0]), pid, src);
-      emit(cell_label(c[1]), {pid[0], pid[2], pid[1]}, src);
+      emit(cell_label(c[0]), pid, src, {src, src, src});
+      emit(cell_label(c[1]), {pid[0], pid[2], pid[1]}, src, {src, src, src});
     };
     for (int c = 0; c <= rest; ++c) parts[c].cap_triangles = parts[c].mesh.tris.size();
     for (uint32_t w = 0; w < W.tris.size(); ++w) {
       if (wall_inside[w]) cap(w, {W.tris[w][0] + pts.nt, W.tris[w][1] + pts.nt, W.tris[w][2] + pts.nt});
-      const uint32_t f = walls.facet[w];
-      if (walls.facets[f].first == w && facet_touched[f])
+      const uint32_t f = walls.facets.of[w];
+      if (walls.facets.list[f].tris[0] == w && facet_touched[f])
         for (uint32_t i = cap_begin[f]; i < cap_begin[f + 1]; ++i) cap(w, cap_faces[i].pid);
     }
     for (int c = 0; c <= rest; ++c) parts[c].cap_triangles = parts[c].mesh.tris.size() - parts[c].cap_triangles;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 #include <unordered_map>
 
 #include "crackkit/fracture.hpp"
@@ -138,6 +139,37 @@ std::map<int, std::pair<double, int>> by_source(const FractureResult& r) {
   return m;
 }
 
+// The cube [-1, 1]^3, each face an n x n grid of quads split in two, with
+// its own flat normal and UVs = (u + 1, v + 1) / 2 of the face's axes.
+Mesh grid_box(int n) {
+  Mesh m;
+  m.materials.push_back({"surface", {0.7, 0.7, 0.7, 1}, ""});
+  auto add_face = [&](int axis, double side) {
+    int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    uint32_t o = static_cast<uint32_t>(m.positions.size());
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        Vec3 p, nrm;
+        p[axis] = side;
+        p[u] = -1 + 2.0 * i / n;
+        p[v] = -1 + 2.0 * j / n;
+        nrm[axis] = side;
+        m.positions.push_back(p);
+        m.normals.push_back(nrm);
+        m.uvs.push_back({(p[u] + 1) / 2, (p[v] + 1) / 2});
+      }
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        uint32_t a = o + j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+        if (side > 0) m.triangles.push_back({a, b, c}), m.triangles.push_back({a, c, d});
+        else m.triangles.push_back({a, c, b}), m.triangles.push_back({a, d, c});
+        m.tri_material.push_back(0), m.tri_material.push_back(0);
+      }
+  };
+  for (int axis = 0; axis < 3; ++axis) add_face(axis, 1), add_face(axis, -1);
+  return m;
+}
+
 }  // namespace
 
 // The one pass gives what the corefinement gives: the same pieces per pattern
@@ -201,29 +233,7 @@ TEST(FractureOnePass, ClosedByPositionOnRandomImpacts) {
 // must still be exact (moved off by a nudge) and sealed.
 TEST(FractureOnePass, SpecialPositionIsMovedOffAndSealed) {
   // A 4x4x4-cell box: every face a grid of 16 quads.
-  Mesh m;
-  m.materials.push_back({"surface", {0.7, 0.7, 0.7, 1}, ""});
-  const int n = 4;
-  auto add_face = [&](int axis, double side) {
-    int u = (axis + 1) % 3, v = (axis + 2) % 3;
-    uint32_t o = static_cast<uint32_t>(m.positions.size());
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) {
-        Vec3 p;
-        p[axis] = side;
-        p[u] = -1 + 2.0 * i / n;
-        p[v] = -1 + 2.0 * j / n;
-        m.positions.push_back(p);
-      }
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        uint32_t a = o + j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
-        if (side > 0) m.triangles.push_back({a, b, c}), m.triangles.push_back({a, c, d});
-        else m.triangles.push_back({a, c, b}), m.triangles.push_back({a, d, c});
-        m.tri_material.push_back(0), m.tri_material.push_back(0);
-      }
-  };
-  for (int axis = 0; axis < 3; ++axis) add_face(axis, 1), add_face(axis, -1);
+  Mesh m = grid_box(4);
   // Pattern walls on x, y = multiples of 1/4 of the pattern: a regular grid.
   fixtures::Partition grid;
   const int g = 4;
@@ -272,6 +282,58 @@ TEST(FractureOnePass, FineCoarseAndSliverTargets) {
       Shot s{random_surface_point(m, rng), rng.uniform(0.0, 360.0), rng.uniform(0.5, 2.0)};
       expect_sealed(m, true, shoot(m, pats[k % pats.size()], s), name + " shot " + std::to_string(k));
     }
+}
+
+// Coplanar target triangles that a crack crosses are cut as one polygon
+// (target facets), and so are the coplanar triangles of a wall: the points
+// where a crack line crosses an edge inside such a facet are no vertices of
+// the result. The pieces stay sealed, their outer triangles on the faces they
+// came from, and every corner keeps the attributes of the triangle it lies
+// in (here: UVs and normals that are one affine field per face).
+TEST(FractureOnePass, FacetsAreCutAsPolygons) {
+  Mesh m = grid_box(12);
+  std::set<std::array<double, 3>> grid;
+  for (const Vec3& q : m.positions) grid.insert({q.x, q.y, q.z});
+  Pcg32 rng(31);
+  std::vector<Pattern> pats = patterns();
+  size_t cut = 0, facets = 0, made = 0, kept = 0;
+  for (int k = 0; k < 12; ++k) {
+    Shot s{random_surface_point(m, rng), rng.uniform(0.0, 360.0), rng.uniform(0.5, 2.0)};
+    FractureResult r = shoot(m, pats[k % pats.size()], s);
+    std::string what = "shot " + std::to_string(k);
+    expect_sealed(m, true, r, what);
+    SCOPED_TRACE(what);
+    cut += r.stats.cut_target, facets += r.stats.target_facets, made += r.stats.new_points;
+    std::set<std::array<double, 3>> fresh;  // outer corners that are no target vertex: crossing points
+    for (const Piece& p : r.pieces)
+      for (size_t t = 0; t < p.mesh.triangles.size(); ++t) {
+        if (p.mesh.materials[p.mesh.tri_material[t]].name == "interior") continue;
+        const auto& tr = p.mesh.triangles[t];
+        // On one face of the cube: the axis where all three corners are at the
+        // same +-1 (a point where a wall edge crosses a face is rounded).
+        int axis = -1;
+        for (int a = 0; a < 3 && axis < 0; ++a) {
+          double c = std::round(p.mesh.positions[tr[0]][a]);
+          bool on = std::abs(c) == 1;
+          for (uint32_t i : tr) on = on && std::abs(p.mesh.positions[i][a] - c) <= 1e-14;
+          if (on) axis = a;
+        }
+        ASSERT_GE(axis, 0) << "an outer triangle off the cube's faces";
+        int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        for (uint32_t i : tr) {
+          const Vec3& q = p.mesh.positions[i];
+          EXPECT_NEAR(p.mesh.uvs[i].x, (q[u] + 1) / 2, 1e-12);
+          EXPECT_NEAR(p.mesh.uvs[i].y, (q[v] + 1) / 2, 1e-12);
+          EXPECT_NEAR(p.mesh.normals[i][axis], std::round(q[axis]), 1e-12);
+          if (!grid.count({q.x, q.y, q.z})) fresh.insert({q.x, q.y, q.z});
+        }
+      }
+    kept += fresh.size();
+  }
+  // Cut triangle by triangle, every crossing point would be an outer vertex
+  // and every cut triangle its own polygon.
+  EXPECT_LT(facets * 2, cut) << "cut triangles joined into facets";
+  EXPECT_LT(kept * 2, made) << "crossing points inside facets dropped";
 }
 
 // The result does not depend on anything but the inputs: not on the run, not
