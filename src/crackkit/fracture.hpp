@@ -200,7 +200,7 @@ struct FractureStats {
   size_t pairs = 0, segments = 0, new_points = 0, cut_target = 0, target_facets = 0, cut_walls = 0;
   int nudges = 0;                 // times the pattern was moved off a special position (docs/fracture.md)
   double seconds_split = 0, seconds_total = 0;
-  double seconds_prepare = 0;     // FractureTarget (0 when the caller prepared it)
+  double seconds_prepare = 0;     // FractureTarget, FracturePattern (0 when the caller prepared them)
   // Where the time goes. One-pass split: placing the walls, box selection,
   // exact predicates and crossing points (intersect), re-triangulation, labels
   // of the uncut parts, parts (assemble); then pieces (attributes, islands,
@@ -220,6 +220,8 @@ struct FractureResult {
   FractureStats stats;
 };
 
+class FracturePattern;
+
 // What fracture() needs of a target whatever the pattern and placement,
 // built once and kept between cracks (crackview's session and the fracture
 // tool hold one): the target welded by position, its topology checked (a
@@ -236,7 +238,27 @@ class FractureTarget {
 
  private:
   std::shared_ptr<const Data> data_;
-  friend FractureResult fracture(const FractureTarget&, const Pattern&, const Placement&, const FractureOptions&);
+  friend FractureResult fracture(const FractureTarget&, const FracturePattern&, const Placement&,
+                                 const FractureOptions&);
+};
+
+// What fracture() needs of a pattern whatever the target and placement, built
+// once and kept between cracks (crackview keeps one per pattern it uses): its
+// walls welded, each wall two volumes share taken once with the cells on its
+// sides, checked to tile a closed region (a pattern that does not throws here,
+// as fracture() does), and their planar facets. It refers to `pattern`, which
+// must outlive it unchanged; copies share the data.
+class FracturePattern {
+ public:
+  explicit FracturePattern(const Pattern& pattern);
+  FracturePattern(Pattern&&) = delete;  // it would refer to a temporary
+  const Pattern& pattern() const;
+  struct Data;
+
+ private:
+  std::shared_ptr<const Data> data_;
+  friend FractureResult fracture(const FractureTarget&, const FracturePattern&, const Placement&,
+                                 const FractureOptions&);
 };
 
 // Breaks `target` with `pattern` placed by `placement` (report §4.5, done
@@ -252,7 +274,10 @@ class FractureTarget {
 // self-intersecting near the cracked zone, inconsistent orientation).
 FractureResult fracture(const Mesh& target, const Pattern& pattern, const Placement& placement,
                         const FractureOptions& opt);
-// The same on a prepared target (no per-target work: what a game does per hit).
+// The same on a prepared target and pattern (no per-target or per-pattern
+// work: what a game does per hit), or a prepared target only.
+FractureResult fracture(const FractureTarget& target, const FracturePattern& pattern, const Placement& placement,
+                        const FractureOptions& opt);
 FractureResult fracture(const FractureTarget& target, const Pattern& pattern, const Placement& placement,
                         const FractureOptions& opt);
 

@@ -5,6 +5,8 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -79,17 +81,15 @@ struct Walls {
   // coplanar in the pattern's own coordinates, have the same cells on each
   // side and form a disk. A crack wall is a vertical extrusion there, so each
   // of its quads is one facet.
-  Facets facets;
+  std::shared_ptr<const Facets> facets;  // shared by every placement of one pattern
 };
-// Fills walls.facets; `pattern_points`: each wall point's position in pattern
+// Sets walls.facets; `pattern_points`: each wall point's position in pattern
 // space (where coplanarity is decided, exactly).
 void find_facets(Walls& walls, const std::vector<Vec3>& pattern_points);
-// Per triangle edge (3 t + k) of a target: the edge of the other triangle on
-// it (3 u + j) when exactly two triangles hold the edge, opposite ways, and
-// the four corners are coplanar (exactly, on the doubles); else UINT32_MAX.
-// The caller may clear more (attribute seams): split_by_walls cuts the
-// triangles joined by these edges and by a crack as one polygon.
-std::vector<uint32_t> coplanar_twins(const GeoMesh& g);
+// Whether two target triangles on one edge (t's corner k -> k + 1 is u's
+// corner j + 1 -> j) carry one attribute field across it, so that where they
+// are coplanar and a crack crosses the edge they may be cut as one polygon.
+using JoinTest = std::function<bool(uint32_t t, int k, uint32_t u, int j)>;
 
 // Thrown by split_by_walls when the placed pattern is not in general position
 // with the target (an exact predicate is zero: a vertex on a wall's plane, an
@@ -122,13 +122,13 @@ struct OnePassTimings {
 // Exact: every decision is an exact orientation predicate on the input
 // doubles (CGAL's filtered Epick predicates); only the crossing points
 // themselves are rounded. Throws NotGeneralPosition (see above).
-// `target_twins` (coplanar_twins, possibly thinned; empty: none): cut
-// target triangles joined across such an edge that a crack crosses are cut
-// as one polygon (a facet), their parts' src its lowest triangle.
+// `joins` (null: never): cut target triangles that are coplanar (exactly),
+// share an edge a crack crosses and pass the test are cut as one polygon (a
+// facet; corner_src says which triangle each corner lies in).
 // `threads`: workers for the re-triangulation (0: one per hardware thread);
 // the result is the same whatever the number.
 std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed, bool caps, const Walls& walls,
-                                      const std::vector<uint32_t>& target_twins, unsigned threads = 1,
+                                      const JoinTest& joins, unsigned threads = 1,
                                       OnePassTimings* timings = nullptr,
                                       SplitCounts* counts = nullptr);
 

@@ -96,11 +96,13 @@ class CrackSession {
   // Snaps a point (--impact X,Y,Z) to the surface; throws like snap_to_surface.
   SurfaceHit snap(Vec3 p) const;
   // Chooses the library entry at the hit and places its pattern (patterns
-  // are read once and cached). Throws Error for library problems.
+  // are read and prepared for fracture once, and cached). Throws Error for
+  // library problems.
   struct Preview {
     SurfaceHit hit;
     size_t entry = 0;
     const Pattern* pattern = nullptr;
+    const FracturePattern* prepared = nullptr;  // null when fracture refuses the pattern (crack throws why)
     Placement placement;
     Mesh volumes;                 // every volume placed in world space
     std::vector<int> volume_of;   // per triangle of `volumes`, its volume id
@@ -113,7 +115,13 @@ class CrackSession {
   std::unique_ptr<TargetQueries> queries_;  // on mesh_
   std::unique_ptr<FractureTarget> prepared_;  // on mesh_; null when fracture refuses the target
   std::exception_ptr prepare_error_;
-  std::vector<std::pair<std::string, std::unique_ptr<Pattern>>> patterns_;
+  struct CachedPattern {
+    std::string path;
+    std::unique_ptr<Pattern> pattern;
+    std::unique_ptr<FracturePattern> prepared;  // on *pattern; null when fracture refuses it
+    std::exception_ptr error;
+  };
+  std::vector<CachedPattern> patterns_;
 };
 
 }  // namespace crackkit::view

@@ -129,53 +129,6 @@ Vec2 corner_uv(const Mesh& m, uint32_t t, int k, const Placement& pl) {
   return planar_uv({dot(q, pl.axis_x), dot(q, pl.axis_y), dot(q, -pl.direction)}, fn);
 }
 
-// The coplanar twins (coplanar_twins) across which the attributes are one
-// affine field: the same material, the same normal and UV bits at the edge's
-// two corners, and at the far corner the normal and UV that t's corners
-// extrapolate to (a UV-less target: the same planar projection). A crack
-// crossing such an edge cuts both triangles as one polygon; each corner of
-// its new triangles still takes its attributes from the triangle it lies in,
-// and across a new triangle the GPU's interpolation differs from the old
-// piecewise one by no more than these tolerances: 1e-6 for the unit
-// normal, 1e-5 of the UVs' size (the precision OBJ files print them with).
-std::vector<uint32_t> seamless_twins(const Mesh& m, const GeoMesh& geo, const std::vector<std::array<Vec3, 3>>& cn) {
-  std::vector<uint32_t> twin = coplanar_twins(geo);
-  auto material = [&](uint32_t t) { return m.tri_material.empty() ? 0 : m.tri_material[t]; };
-  auto same = [](auto a, auto b) { return std::memcmp(&a, &b, sizeof a) == 0; };
-  auto axis = [&](uint32_t t) {  // planar_uv's choice
-    const auto& tr = m.triangles[t];
-    Vec3 n = tri_normal_raw(m.positions[tr[0]], m.positions[tr[1]], m.positions[tr[2]]);
-    double ax = std::abs(n.x), ay = std::abs(n.y), az = std::abs(n.z);
-    return az >= ax && az >= ay ? 2 : ax >= ay ? 0 : 1;
-  };
-  for (uint32_t tk = 0; tk < twin.size(); ++tk) {
-    const uint32_t uj = twin[tk];
-    if (uj == UINT32_MAX) continue;
-    const uint32_t t = tk / 3, u = uj / 3;
-    const int k = static_cast<int>(tk % 3), j = static_cast<int>(uj % 3), k1 = (k + 1) % 3, j1 = (j + 1) % 3,
-              j2 = (j + 2) % 3;
-    const auto &tt = m.triangles[t], &ut = m.triangles[u];
-    // t's corner k is u's corner j + 1, t's k + 1 is u's j.
-    bool ok = material(t) == material(u) && same(cn[t][k], cn[u][j1]) && same(cn[t][k1], cn[u][j]);
-    Vec3 l = barycentric(m.positions[ut[j2]], m.positions[tt[0]], m.positions[tt[1]], m.positions[tt[2]]);
-    Vec3 n = normalized(cn[t][0] * l.x + cn[t][1] * l.y + cn[t][2] * l.z);
-    ok = ok && length(n - normalized(cn[u][j2])) <= 1e-6;
-    if (m.has_uvs()) {
-      Vec2 a = m.uvs[tt[k]], b = m.uvs[tt[k1]], far = m.uvs[ut[j2]];
-      Vec2 e = m.uvs[tt[0]] * l.x + m.uvs[tt[1]] * l.y + m.uvs[tt[2]] * l.z;
-      double scale = 1 + std::max({std::abs(far.x), std::abs(far.y), std::abs(e.x), std::abs(e.y)});
-      ok = ok && same(a, m.uvs[ut[j1]]) && same(b, m.uvs[ut[j]]) && std::abs(e.x - far.x) <= 1e-5 * scale &&
-           std::abs(e.y - far.y) <= 1e-5 * scale;
-    } else {
-      ok = ok && axis(t) == axis(u);
-    }
-    if (!ok) twin[tk] = UINT32_MAX;
-  }
-  for (uint32_t tk = 0; tk < twin.size(); ++tk)  // both ways or neither
-    if (twin[tk] != UINT32_MAX && twin[twin[tk]] != tk) twin[tk] = UINT32_MAX;
-  return twin;
-}
-
 }  // namespace
 
 // What fracture() needs of a target whatever the pattern and placement.
@@ -183,7 +136,6 @@ struct FractureTarget::Data {
   const Mesh* mesh = nullptr;
   GeoMesh geo;                                  // welded by position
   std::vector<std::array<Vec3, 3>> corner_normal;
-  std::vector<uint32_t> twins;  // seamless_twins: triangles a crack cuts as one polygon
   bool closed = false;
   Bounds bounds;
 };
@@ -203,7 +155,6 @@ FractureTarget::FractureTarget(const Mesh& mesh) {
   if (d->closed && geo_volume(d->geo) < 0)
     fail_input("", "the target is closed but inside out (negative volume): flip its triangles first");
   d->corner_normal = corner_normals(mesh, d->geo);
-  d->twins = seamless_twins(mesh, d->geo, d->corner_normal);
   d->bounds = bounds_of(d->geo.points);
   data_ = std::move(d);
 }
@@ -214,6 +165,39 @@ bool FractureTarget::closed() const { return data_->closed; }
 namespace {
 
 using Source = FractureTarget::Data;
+
+// split_by_walls' JoinTest: whether target triangles t and u (t's corner k ->
+// k + 1 is u's j + 1 -> j, coplanar) carry one attribute field: the same
+// material, the same normal and UV bits at the edge's two corners, and at
+// u's far corner the normal and UV that t's corners extrapolate to (a
+// UV-less target: the same planar projection). Cut as one polygon, each new
+// corner still takes its attributes from the triangle it lies in; across a
+// new triangle the interpolation then differs from the old piecewise one by
+// no more than these tolerances: 1e-6 for the unit normal, 1e-5 of the UVs'
+// size (the precision OBJ files print them with).
+bool seamless(const Source& src, uint32_t t, int k, uint32_t u, int j) {
+  const Mesh& m = *src.mesh;
+  const auto& cn = src.corner_normal;
+  auto material = [&](uint32_t x) { return m.tri_material.empty() ? 0 : m.tri_material[x]; };
+  auto same = [](auto a, auto b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  auto axis = [&](uint32_t x) {  // planar_uv's choice
+    const auto& tr = m.triangles[x];
+    Vec3 n = tri_normal_raw(m.positions[tr[0]], m.positions[tr[1]], m.positions[tr[2]]);
+    double ax = std::abs(n.x), ay = std::abs(n.y), az = std::abs(n.z);
+    return az >= ax && az >= ay ? 2 : ax >= ay ? 0 : 1;
+  };
+  const int k1 = (k + 1) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+  const auto &tt = m.triangles[t], &ut = m.triangles[u];
+  if (material(t) != material(u) || !same(cn[t][k], cn[u][j1]) || !same(cn[t][k1], cn[u][j])) return false;
+  Vec3 l = barycentric(m.positions[ut[j2]], m.positions[tt[0]], m.positions[tt[1]], m.positions[tt[2]]);
+  Vec3 n = normalized(cn[t][0] * l.x + cn[t][1] * l.y + cn[t][2] * l.z);
+  if (!(length(n - normalized(cn[u][j2])) <= 1e-6)) return false;
+  if (!m.has_uvs()) return axis(t) == axis(u);
+  Vec2 far = m.uvs[ut[j2]], e = m.uvs[tt[0]] * l.x + m.uvs[tt[1]] * l.y + m.uvs[tt[2]] * l.z;
+  double scale = 1 + std::max({std::abs(far.x), std::abs(far.y), std::abs(e.x), std::abs(e.y)});
+  return same(m.uvs[tt[k]], m.uvs[ut[j1]]) && same(m.uvs[tt[k1]], m.uvs[ut[j]]) &&
+         std::abs(e.x - far.x) <= 1e-5 * scale && std::abs(e.y - far.y) <= 1e-5 * scale;
+}
 
 struct VKey {
   uint32_t pos;
@@ -709,10 +693,11 @@ namespace {
 
 double secs_since(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
 
-// The placed pattern's walls, each once, with the cells on its two sides;
-// refuses volumes that do not tile a closed region. `box` grows by every
-// placed point.
-Walls place_walls(const Pattern& pattern, const Placement& pl, Bounds& box) {
+// The pattern's walls in pattern space: every distinct triangle of its
+// volumes once (welded by position), with the cells on each side, checked to
+// tile a closed region, and their planar facets. Per pattern, not per
+// placement (FracturePattern keeps it).
+Walls wall_topology(const Pattern& pattern) {
   Walls w;
   w.cell_count = static_cast<int>(pattern.volumes.size());
   std::unordered_map<Vec3, uint32_t, PosHash> at;
@@ -725,18 +710,12 @@ Walls place_walls(const Pattern& pattern, const Placement& pl, Bounds& box) {
   };
   std::unordered_map<std::array<uint32_t, 3>, uint32_t, TriHash> seen;
   const std::string not_tiling = "the crack volumes do not tile a closed region (their shared walls differ)";
-  std::vector<Vec3> pattern_points;
   for (size_t v = 0; v < pattern.volumes.size(); ++v) {
     const Mesh& m = pattern.volumes[v].mesh;
     std::vector<uint32_t> id(m.positions.size());
     for (size_t i = 0; i < m.positions.size(); ++i) {
-      Vec3 p = pl.to_world(m.positions[i]);
-      auto [it, fresh] = at.try_emplace(p, static_cast<uint32_t>(w.mesh.points.size()));
-      if (fresh) {
-        w.mesh.points.push_back(p);
-        pattern_points.push_back(m.positions[i]);
-        for (int k = 0; k < 3; ++k) box.lo[k] = std::min(box.lo[k], p[k]), box.hi[k] = std::max(box.hi[k], p[k]);
-      }
+      auto [it, fresh] = at.try_emplace(m.positions[i], static_cast<uint32_t>(w.mesh.points.size()));
+      if (fresh) w.mesh.points.push_back(m.positions[i]);
       id[i] = it->second;
     }
     for (const auto& t : m.triangles) {
@@ -765,16 +744,32 @@ Walls place_walls(const Pattern& pattern, const Placement& pl, Bounds& box) {
   for (size_t t = 0; t < w.mesh.tris.size(); ++t)
     if (w.cells[t][1] < 0) hull.tris.push_back(w.mesh.tris[t]);
   if (topology(hull) != Topo::Closed) fail_input(pattern.path, not_tiling);
-  find_facets(w, pattern_points);
+  find_facets(w, w.mesh.points);
+  return w;
+}
+
+// The walls placed in world space; `box` grows by every placed point.
+Walls place_walls(const Walls& topology, const Placement& pl, Bounds& box) {
+  Walls w;
+  w.cell_count = topology.cell_count;
+  w.cells = topology.cells;
+  w.facets = topology.facets;
+  w.mesh.tris = topology.mesh.tris;
+  w.mesh.points.reserve(topology.mesh.points.size());
+  for (const Vec3& q : topology.mesh.points) {
+    Vec3 p = pl.to_world(q);
+    w.mesh.points.push_back(p);
+    for (int k = 0; k < 3; ++k) box.lo[k] = std::min(box.lo[k], p[k]), box.hi[k] = std::max(box.hi[k], p[k]);
+  }
   return w;
 }
 
 // Pattern volumes in world space, and their hull (the faces no two volumes
 // share) as a last volume kept outside: what the corefine split and the naive
 // baseline take. `box` grows by every placed point.
-std::vector<SplitVolume> place_volumes(const Pattern& pattern, const Placement& pl, Bounds& box) {
-  Walls walls = place_walls(pattern, pl, box);
-  std::vector<SplitVolume> vols(pattern.volumes.size() + 1);
+std::vector<SplitVolume> place_volumes(const Walls& topology, const Placement& pl, Bounds& box) {
+  Walls walls = place_walls(topology, pl, box);
+  std::vector<SplitVolume> vols(static_cast<size_t>(walls.cell_count) + 1);
   std::vector<std::vector<uint32_t>> local(vols.size(), std::vector<uint32_t>(walls.mesh.points.size(), UINT32_MAX));
   auto add = [&](size_t v, std::array<uint32_t, 3> t) {
     GeoMesh& g = vols[v].mesh;
@@ -788,7 +783,7 @@ std::vector<SplitVolume> place_volumes(const Pattern& pattern, const Placement& 
     g.tris.push_back(t);
   };
   // Each volume's triangles in its own order: the walls, then the other side of the shared ones.
-  const size_t hull = pattern.volumes.size();
+  const size_t hull = static_cast<size_t>(walls.cell_count);
   for (size_t w = 0; w < walls.mesh.tris.size(); ++w) {
     const auto& t = walls.mesh.tris[w];
     add(static_cast<size_t>(walls.cells[w][0]), t);
@@ -827,11 +822,39 @@ FractureResult fracture(const Mesh& target, const Pattern& pattern, const Placem
   return r;
 }
 
+struct FracturePattern::Data {
+  const Pattern* pattern = nullptr;
+  Walls walls;  // in pattern space
+};
+
+FracturePattern::FracturePattern(const Pattern& pattern) {
+  if (pattern.volumes.empty()) fail_input(pattern.path, "the pattern has no volumes");
+  auto d = std::make_shared<Data>();
+  d->pattern = &pattern;
+  d->walls = wall_topology(pattern);
+  data_ = std::move(d);
+}
+
+const Pattern& FracturePattern::pattern() const { return *data_->pattern; }
+
 FractureResult fracture(const FractureTarget& prepared, const Pattern& pattern, const Placement& pl,
+                        const FractureOptions& opt) {
+  if (!(opt.density > 0)) fail_usage("--density: must be positive");
+  auto t0 = Clock::now();
+  FracturePattern pp(pattern);
+  double prepare = secs_since(t0);
+  FractureResult r = fracture(prepared, pp, pl, opt);
+  r.stats.seconds_prepare += prepare;
+  r.stats.seconds_total += prepare;
+  return r;
+}
+
+FractureResult fracture(const FractureTarget& prepared, const FracturePattern& prepared_pattern, const Placement& pl,
                         const FractureOptions& opt) {
   auto t0 = Clock::now();
   if (!(opt.density > 0)) fail_usage("--density: must be positive");
-  if (pattern.volumes.empty()) fail_input(pattern.path, "the pattern has no volumes");
+  const Pattern& pattern = *prepared_pattern.data_->pattern;
+  const Walls& topology = prepared_pattern.data_->walls;
   const Source& src = *prepared.data_;
   const Mesh& target = *src.mesh;
   const bool closed = src.closed;
@@ -849,7 +872,7 @@ FractureResult fracture(const FractureTarget& prepared, const Pattern& pattern, 
     std::vector<SplitPart> parts;
     auto tp = Clock::now();
     if (opt.split == FractureOptions::Split::Corefine) {
-      std::vector<SplitVolume> vols = place_volumes(pattern, p, pb);
+      std::vector<SplitVolume> vols = place_volumes(topology, p, pb);
       st.seconds_place = secs_since(tp);
       auto ts = Clock::now();
       SplitTimings tm;
@@ -858,7 +881,7 @@ FractureResult fracture(const FractureTarget& prepared, const Pattern& pattern, 
       st.seconds_select = tm.select, st.seconds_build = tm.build, st.seconds_corefine = tm.corefine;
       st.seconds_classify = tm.classify, st.seconds_assemble = tm.assemble;
     } else {
-      Walls walls = place_walls(pattern, p, pb);
+      Walls walls = place_walls(topology, p, pb);
       st.wall_triangles = walls.mesh.tris.size();
       st.seconds_place = secs_since(tp);
       auto ts = Clock::now();
@@ -866,7 +889,9 @@ FractureResult fracture(const FractureTarget& prepared, const Pattern& pattern, 
       SplitCounts ct;
       if (overlap(tb, pb)) {
         try {
-          parts = split_by_walls(src.geo, closed, opt.caps, walls, src.twins, opt.threads, &tm, &ct);
+          parts = split_by_walls(src.geo, closed, opt.caps, walls,
+                                 [&](uint32_t t, int k, uint32_t u, int j) { return seamless(src, t, k, u, j); },
+                                 opt.threads, &tm, &ct);
         } catch (const NotGeneralPosition& e) {
           if (attempt < kMaxNudges) continue;
           if (self_intersects(src.geo))
@@ -978,7 +1003,7 @@ FractureResult fracture_again(const FractureResult& previous, const Pattern& pat
 
 std::vector<double> fracture_naive_volumes(const Mesh& target, const Pattern& pattern, const Placement& pl) {
   Bounds box;
-  return naive_boolean_volumes(weld(target), place_volumes(pattern, pl, box));
+  return naive_boolean_volumes(weld(target), place_volumes(wall_topology(pattern), pl, box));
 }
 
 }  // namespace crackkit

@@ -624,24 +624,21 @@ void find_facets(Walls& walls, const std::vector<Vec3>& pp) {
     const auto &a = g.tris[t], &b = g.tris[u];
     return orient(pp[a[k]], pp[a[(k + 1) % 3]], pp[a[(k + 2) % 3]], pp[b[(j + 2) % 3]]) == 0;
   });
-  grow_facets(g, std::vector<uint8_t>(g.tris.size(), 1), [&](uint32_t tk) { return twin[tk]; }, walls.facets);
-}
-
-std::vector<uint32_t> coplanar_twins(const GeoMesh& g) {
-  return twins_where(g, [&](uint32_t t, int k, uint32_t u, int j) {
-    const auto &a = g.tris[t], &b = g.tris[u];
-    return orient(g.points[a[k]], g.points[a[(k + 1) % 3]], g.points[a[(k + 2) % 3]], g.points[b[(j + 2) % 3]]) == 0;
-  });
+  auto facets = std::make_shared<Facets>();
+  grow_facets(g, std::vector<uint8_t>(g.tris.size(), 1), [&](uint32_t tk) { return twin[tk]; }, *facets);
+  walls.facets = std::move(facets);
 }
 
 std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed, bool caps, const Walls& walls,
-                                      const std::vector<uint32_t>& target_twins, unsigned threads, OnePassTimings* timings, SplitCounts* counts) {
+                                      const JoinTest& joins, unsigned threads, OnePassTimings* timings,
+                                      SplitCounts* counts) {
   OnePassTimings tm_local;
   SplitCounts ct_local;
   OnePassTimings& T = timings ? *timings : tm_local;
   SplitCounts& C = counts ? *counts : ct_local;
   caps = caps && target_closed;
   const GeoMesh& W = walls.mesh;
+  const Facets& WF = *walls.facets;
   const int rest = walls.cell_count;
   auto cell_label = [&](int c) { return c < 0 ? rest : c; };
 
@@ -822,27 +819,46 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   C.new_points = pts.fresh.size();
   T.intersect += secs(t1);
 
-  // 3. Target facets: the cut triangles joined across a coplanar edge
-  // (target_twins) that a crack crosses. Each is cut as one polygon, so the
+  // 3. Target facets: the cut triangles joined across a coplanar edge that a
+  // crack crosses (and `joins` allows). Each is cut as one polygon, so the
   // crossing point on that edge is no vertex of the result.
   auto t2 = Clock::now();
   Facets tf;
   {
-    std::vector<uint8_t> cut(target.tris.size(), 0), crossed;  // crossed: a twin edge a crack crosses
+    std::vector<uint8_t> cut(target.tris.size(), 0);
     for (const Segment& sg : segs) cut[sg.t] = 1;
-    if (!target_twins.empty()) {
-      crossed.assign(3 * target.tris.size(), 0);
-      for (const Segment& sg : segs)
-        for (const End* e : {&sg.start, &sg.end})
-          if (e->tedge >= 0) crossed[3 * size_t{sg.t} + e->tedge] = 1;
+    // The two triangle edges of each crossing point on a target edge, as the
+    // segments found it from both sides.
+    std::vector<std::array<uint32_t, 2>> on;  // (pid, 3 t + k)
+    for (const Segment& sg : segs)
+      for (const End* e : {&sg.start, &sg.end})
+        if (e->tedge >= 0) on.push_back({e->pid, 3 * sg.t + static_cast<uint32_t>(e->tedge)});
+    std::sort(on.begin(), on.end());
+    on.erase(std::unique(on.begin(), on.end()), on.end());
+    std::vector<std::pair<uint32_t, uint32_t>> twins;  // (3 t + k, 3 u + j), both ways, sorted
+    for (size_t i = 0; joins && i + 1 < on.size(); ++i) {
+      if (on[i][0] != on[i + 1][0] || (i + 2 < on.size() && on[i + 2][0] == on[i][0])) continue;
+      const uint32_t tk = on[i][1], uj = on[i + 1][1], t = tk / 3, u = uj / 3;
+      const int k = static_cast<int>(tk % 3), j = static_cast<int>(uj % 3);
+      const auto &a = target.tris[t], &b = target.tris[u];
+      if (a[k] != b[(j + 1) % 3] || a[(k + 1) % 3] != b[j]) continue;  // not one edge, opposite ways
+      const auto& P = target.points;
+      if (orient(P[a[0]], P[a[1]], P[a[2]], P[b[(j + 2) % 3]]) != 0 || !joins(t, k, u, j)) continue;
+      twins.emplace_back(tk, uj);
+      twins.emplace_back(uj, tk);
     }
-    grow_facets(target, cut, [&](uint32_t tk) { return crossed.empty() || !crossed[tk] ? UINT32_MAX : target_twins[tk]; }, tf);
+    std::sort(twins.begin(), twins.end());
+    twins.erase(std::unique(twins.begin(), twins.end()), twins.end());
+    grow_facets(target, cut, [&](uint32_t tk) {
+      auto it = std::lower_bound(twins.begin(), twins.end(), std::make_pair(tk, 0u));
+      return it != twins.end() && it->first == tk ? it->second : UINT32_MAX;
+    }, tf);
   }
   // A crossing point inside a facet (target or wall) is no vertex of the
   // result: the two segments that meet there (one ends, the other starts,
   // both between the same cells) become one.
   auto dropped = [&](const Segment& sg, const End& e) {
-    return e.wedge >= 0 ? walls.facets.slot[sg.w][e.wedge] < 0 : tf.slot[sg.t][e.tedge] < 0;
+    return e.wedge >= 0 ? WF.slot[sg.w][e.wedge] < 0 : tf.slot[sg.t][e.tedge] < 0;
   };
 
   // 4. Every cut facet (target, and wall when caps are wanted)
@@ -888,7 +904,7 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   };
   add_tasks(false, [&](const Segment& sg) { return tf.of[sg.t]; });
   const size_t target_tasks = tasks.size();
-  if (caps) add_tasks(true, [&](const Segment& sg) { return walls.facets.of[sg.w]; });
+  if (caps) add_tasks(true, [&](const Segment& sg) { return WF.of[sg.w]; });
   std::vector<std::unique_ptr<Retriangulator>> workers(worker_count(threads));
   std::vector<size_t> cost(tasks.size());  // a wall's triangulation grows with its points
   for (size_t i = 0; i < tasks.size(); ++i) cost[i] = (tasks[i].end - tasks[i].begin) * (tasks[i].wall ? 4 : 1);
@@ -989,11 +1005,11 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
         for (const auto& f : task.faces) task.corner_src.push_back({tri_of(f.pid[0]), tri_of(f.pid[1]), tri_of(f.pid[2])});
       }
     } else {
-      const Facets::Facet& fc = walls.facets.list[task.facet];
+      const Facets::Facet& fc = WF.list[task.facet];
       // Left of start -> end, seen from w's front: outside the target.
       gather(
           task, fc.loop,
-          [&](const Segment& sg, const End& e) { return e.wedge >= 0 ? walls.facets.slot[sg.w][e.wedge] : -1; },
+          [&](const Segment& sg, const End& e) { return e.wedge >= 0 ? WF.slot[sg.w][e.wedge] : -1; },
           [](const Segment&) { return std::array<int, 2>{0, 1}; });
       run(fc, pts.nt);
       // Keep the inside faces only.
@@ -1005,13 +1021,13 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   std::vector<std::array<int, 3>> face_src;  // per face of faces: its corners' target triangles
   std::vector<char> touched(target.tris.size(), 0);
   std::vector<int> vlabel(target.points.size(), INT32_MIN);
-  std::vector<uint32_t> cap_begin(walls.facets.list.size() + 1, 0);  // per wall facet, into cap_faces
+  std::vector<uint32_t> cap_begin(WF.list.size() + 1, 0);  // per wall facet, into cap_faces
   std::vector<Retriangulator::Face> cap_faces;
-  std::vector<char> wall_touched(W.tris.size(), 0), facet_touched(walls.facets.list.size(), 0);
+  std::vector<char> wall_touched(W.tris.size(), 0), facet_touched(WF.list.size(), 0);
   std::vector<int> wlabel(W.points.size(), INT32_MIN);  // 1 inside the target, 0 outside
   for (size_t ti = 0; ti < tasks.size(); ++ti) {
     Task& task = tasks[ti];
-    const Facets::Facet& fc = (task.wall ? walls.facets.list : tf.list)[task.facet];
+    const Facets::Facet& fc = (task.wall ? WF.list : tf.list)[task.facet];
     auto& into = task.wall ? cap_faces : faces;
     auto& begin = task.wall ? cap_begin : face_begin;
     begin[task.facet] = static_cast<uint32_t>(into.size());  // facets come in order
@@ -1030,7 +1046,7 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     else
       for (uint32_t t : fc.tris) touched[t] = 1;
   }
-  for (uint32_t w = 0; w < W.tris.size(); ++w) wall_touched[w] = facet_touched[walls.facets.of[w]];
+  for (uint32_t w = 0; w < W.tris.size(); ++w) wall_touched[w] = facet_touched[WF.of[w]];
   C.cut_target = std::count(touched.begin(), touched.end(), 1);
   C.target_facets = target_tasks;
   C.cut_walls = std::count(wall_touched.begin(), wall_touched.end(), 1);
@@ -1106,8 +1122,8 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     for (int c = 0; c <= rest; ++c) parts[c].cap_triangles = parts[c].mesh.tris.size();
     for (uint32_t w = 0; w < W.tris.size(); ++w) {
       if (wall_inside[w]) cap(w, {W.tris[w][0] + pts.nt, W.tris[w][1] + pts.nt, W.tris[w][2] + pts.nt});
-      const uint32_t f = walls.facets.of[w];
-      if (walls.facets.list[f].tris[0] == w && facet_touched[f])
+      const uint32_t f = WF.of[w];
+      if (WF.list[f].tris[0] == w && facet_touched[f])
         for (uint32_t i = cap_begin[f]; i < cap_begin[f + 1]; ++i) cap(w, cap_faces[i].pid);
     }
     for (int c = 0; c <= rest; ++c) parts[c].cap_triangles = parts[c].mesh.tris.size() - parts[c].cap_triangles;

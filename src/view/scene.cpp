@@ -357,14 +357,22 @@ CrackSession::Preview CrackSession::preview(const Library& lib, const SurfaceHit
   pv.hit = hit;
   pv.entry = choose_library_entry(lib, opt.texture, opt.material, surface_uv(*queries_, hit));
   const std::string& path = lib.entries[pv.entry].pattern;
-  const Pattern* pat = nullptr;
-  for (const auto& [p, ptr] : patterns_)
-    if (p == path) pat = ptr.get();
-  if (!pat) {
-    patterns_.emplace_back(path, std::make_unique<Pattern>(read_pattern(path)));
-    pat = patterns_.back().second.get();
+  const CachedPattern* cached = nullptr;
+  for (const auto& c : patterns_)
+    if (c.path == path) cached = &c;
+  if (!cached) {
+    CachedPattern c{path, std::make_unique<Pattern>(read_pattern(path)), nullptr, nullptr};
+    try {
+      c.prepared = std::make_unique<FracturePattern>(*c.pattern);
+    } catch (const Error&) {
+      c.error = std::current_exception();
+    }
+    patterns_.push_back(std::move(c));
+    cached = &patterns_.back();
   }
+  const Pattern* pat = cached->pattern.get();
   pv.pattern = pat;
+  pv.prepared = cached->prepared.get();
   pv.placement = place_pattern(*queries_, *pat, hit, std::nullopt, opt);
   for (const auto& v : pat->volumes) {
     uint32_t base = static_cast<uint32_t>(pv.volumes.positions.size());
@@ -381,7 +389,11 @@ CrackSession::Preview CrackSession::preview(const Library& lib, const SurfaceHit
 
 FractureResult CrackSession::crack(const Preview& p, const FractureOptions& opt) const {
   if (!prepared_) std::rethrow_exception(prepare_error_);
-  return fracture(*prepared_, *p.pattern, p.placement, opt);
+  if (!p.prepared)
+    for (const auto& c : patterns_)
+      if (c.pattern.get() == p.pattern && c.error) std::rethrow_exception(c.error);
+  return p.prepared ? fracture(*prepared_, *p.prepared, p.placement, opt)
+                    : fracture(*prepared_, *p.pattern, p.placement, opt);
 }
 
 }  // namespace crackkit::view

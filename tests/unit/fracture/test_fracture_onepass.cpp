@@ -10,6 +10,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "crackkit/error.hpp"
 #include "crackkit/fracture.hpp"
 #include "crackkit/mesh.hpp"
 #include "fracture_checks.hpp"
@@ -356,4 +357,37 @@ TEST(FractureOnePass, SameInputsSameBits) {
   }
   ASSERT_EQ(a.adjacency.size(), b.adjacency.size());
   for (size_t i = 0; i < a.adjacency.size(); ++i) EXPECT_EQ(a.adjacency[i].area, b.adjacency[i].area);
+}
+
+// A prepared pattern (what crackview keeps per pattern) cuts to the same bits
+// as the pattern itself, and a pattern whose volumes do not tile a region is
+// refused when it is prepared, with the error fracture() gives.
+TEST(FractureOnePass, PreparedPatternSameBitsAndRefusals) {
+  Mesh m = read_mesh(mesh_path("plate"));
+  Pattern pat = patterns()[0];
+  FractureTarget target(m);
+  FracturePattern prepared(pat);
+  Shot s{{0.1, 0.2, 0.05}, 20, 1.0};
+  FractureOptions opt;
+  opt.spin_deg = s.spin;
+  Placement pl = place_pattern(m, pat, snap_to_surface(m, s.impact), std::nullopt, opt);
+  FractureResult a = fracture(target, pat, pl, opt), b = fracture(target, prepared, pl, opt);
+  ASSERT_EQ(a.pieces.size(), b.pieces.size());
+  for (size_t i = 0; i < a.pieces.size(); ++i) {
+    EXPECT_EQ(a.pieces[i].mesh.positions, b.pieces[i].mesh.positions);
+    EXPECT_EQ(a.pieces[i].mesh.triangles, b.pieces[i].mesh.triangles);
+  }
+  EXPECT_EQ(b.stats.seconds_prepare, 0);
+  EXPECT_GT(a.stats.seconds_prepare, 0);
+  // One volume missing a triangle: the walls no longer close.
+  Pattern bad = pat;
+  bad.volumes[0].mesh.triangles.pop_back();
+  bad.path = "bad.pattern.json";
+  try {
+    FracturePattern refused(bad);
+    FAIL() << "a pattern that does not tile was prepared";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.message(), "bad.pattern.json: the crack volumes do not tile a closed region (their shared walls differ)");
+    EXPECT_EQ(e.code(), Exit::BadInput);
+  }
 }
