@@ -128,6 +128,11 @@ class Simplifier {
   // on every run.
   void simplify(size_t c, const std::vector<size_t>& group) {
     const std::vector<Vec2> P = d_.layers[group[0]].chain_points[c];
+    // A route on mip level k followed a texture 2^k times coarser than the
+    // grid: it is simplified 2^k times as coarsely (a chain several layers
+    // share, as finely as the finest of them needs).
+    double tol = HUGE_VAL;
+    for (size_t l : group) tol = std::min(tol, tol_ * std::ldexp(1.0, std::max(0, d_.layers[l].mip)));
     const size_t n = P.size();
     if (n < 3) return;
     keep_.assign(n, 1);
@@ -153,7 +158,7 @@ class Simplifier {
         const double dk = seg_distance(P[k], P[i], P[j]);
         if (dk > dmax) dmax = dk, far = k;
       }
-      if (dmax <= tol_) {
+      if (dmax <= tol) {
         if (shortcut_ok(c, group, P, i, j)) {
           for (size_t k = i + 1; k < j; ++k) keep_[k] = 0;
           st_.max_deviation = std::max(st_.max_deviation, dmax);

@@ -1,10 +1,10 @@
 # --walls auto on a library entry whose full loft crosses itself (radial
-# texture, wood, impact at 0.25,0.25, 4 layers, as `make lib` makes it):
+# texture, stone, impact at 0.75,0.25, 4 layers, as `make lib` makes it):
 # crackmesh lofts through the first layers only (2 of 4, with the default
 # chain simplification) instead of falling back to straight walls, says so,
 # and the pattern it writes fractures a closed box into closed pieces that
 # conserve its volume.
-crackgrow -q $DATA/textures/radial.png -o grow.json --grid 257x257 --impact 0.25,0.25 --material $DATA/materials/wood.json &&
+crackgrow -q $DATA/textures/radial.png -o grow.json --grid 257x257 --impact 0.75,0.25 --material $DATA/materials/stone.json &&
 cracklayer -q grow.json -o layers.json --layers 4 --depth 0.1 &&
 crackenclose -q layers.json -o pslg.json --mode clockwise --fallback extend &&
 crackvolumize -q pslg.json -o cells.json || echo "stages: exit $?"

@@ -10,6 +10,8 @@
 // ends must stay and whose layers must stay planar. And the shipped library
 // itself (`make lib`'s rules, built here): every entry within the wall budget.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -185,7 +187,10 @@ TEST(LibraryEntries, ShippedLibraryIsLean) {
     Json j = parse_json(read_file(e.pattern), e.pattern);
     const long long w = j["stats"]["wall_triangles"].get<long long>();
     EXPECT_LE(w, static_cast<long long>(kDefaultWallBudget)) << e.pattern;
-    EXPECT_LE(j["simplify"]["max_deviation"].get<double>(), j["simplify"]["tolerance"].get<double>()) << e.pattern;
+    // Layer k is routed on mip level k at most, and simplified at 2^k times the tolerance.
+    const double deepest = std::ldexp(1.0, static_cast<int>(j["layer_depths"].size()) - 1);
+    EXPECT_LE(j["simplify"]["max_deviation"].get<double>(), j["simplify"]["tolerance"].get<double>() * deepest)
+        << e.pattern;
     walls.push_back(w);
     Pattern p = read_pattern(e.pattern);
     EXPECT_EQ(p.wall_triangles, w) << e.pattern;

@@ -180,6 +180,35 @@ TEST(Simplify, StaircaseBecomesAFewSegments) {
   for (size_t c = 0; c < d.chains.size(); ++c) EXPECT_EQ(z.layers[1].chain_points[c], d.layers[1].chain_points[c]);
 }
 
+// A layer routed on mip level k is simplified 2^k times as coarsely: the
+// same two-unit bump stays in layer 0 (mip 0, tolerance 1.5) and goes in
+// layer 1 (mip 1: 3); layer 0 is what it would be alone.
+TEST(Simplify, DeeperMipLevelsSimplifyCoarser) {
+  const int n = 20;
+  Poly crack0{{0, 10}, {5, 10}, {5, 12}, {10, 12}, {10, 10}, {20, 10}};
+  Poly crack1{{0, 10}, {4, 10}, {4, 12}, {9, 12}, {9, 10}, {20, 10}};
+  auto b = border(n, {{0, 10}}, {{double(n), 10}});
+  std::vector<Poly> l0 = b, l1 = b;
+  l0.push_back(crack0);
+  l1.push_back(crack1);
+  CellsDoc d = volumize(make_pslg({l0, l1}, n), "test");
+  d.layers[0].mip = 0;
+  d.layers[1].mip = 1;
+  const size_t c = d.chains.size() - 1;  // the crack
+  ASSERT_EQ(d.layers[1].chain_points[c], crack1);
+  CellsDoc s = d, flat = d;
+  flat.layers[1].mip = 0;
+  SimplifyStats st = simplify_chains(s, 1.5);
+  simplify_chains(flat, 1.5);
+  check_simplified(d, s, 3.0, "mip");
+  EXPECT_EQ(s.layers[0].chain_points[c], flat.layers[0].chain_points[c]) << "layer 0 as at mip 0 throughout";
+  EXPECT_GT(s.layers[0].chain_points[c].size(), 2u) << "layer 0 keeps some of its two-unit bump";
+  EXPECT_GT(flat.layers[1].chain_points[c].size(), 2u) << "so would layer 1 at mip 0";
+  EXPECT_EQ(s.layers[1].chain_points[c], (Poly{{0, 10}, {20, 10}})) << "at mip 1 the bump is within tolerance";
+  EXPECT_GT(st.max_deviation, 1.5);
+  EXPECT_LE(st.max_deviation, 3.0);
+}
+
 // An island (a closed chain: a cell inside the upper cell) sits between a
 // bump of the crack and the bump's shortcut. Taking the shortcut would touch
 // nothing but would move the island into the lower cell: refused.
