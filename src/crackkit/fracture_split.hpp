@@ -83,9 +83,9 @@ struct Walls {
   // of its quads is one facet.
   std::shared_ptr<const Facets> facets;  // shared by every placement of one pattern
 };
-// Sets walls.facets; `pattern_points`: each wall point's position in pattern
-// space (where coplanarity is decided, exactly).
-void find_facets(Walls& walls, const std::vector<Vec3>& pattern_points);
+// Sets walls.facets, for walls still in pattern space (where coplanarity is
+// decided, exactly).
+void find_facets(Walls& walls);
 // Whether two target triangles on one edge (t's corner k -> k + 1 is u's
 // corner j + 1 -> j) carry one attribute field across it, so that where they
 // are coplanar and a crack crosses the edge they may be cut as one polygon.

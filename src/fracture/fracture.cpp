@@ -744,7 +744,7 @@ Walls wall_topology(const Pattern& pattern) {
   for (size_t t = 0; t < w.mesh.tris.size(); ++t)
     if (w.cells[t][1] < 0) hull.tris.push_back(w.mesh.tris[t]);
   if (topology(hull) != Topo::Closed) fail_input(pattern.path, not_tiling);
-  find_facets(w, w.mesh.points);
+  find_facets(w);
   return w;
 }
 

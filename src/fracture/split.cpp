@@ -32,6 +32,14 @@
 // crack's exact position is arbitrary anyway, and the moved input is cut
 // exactly).
 //
+// Facets. Coplanar triangles that a crack crosses are cut as one polygon: on
+// the walls, those coplanar in pattern space with the same cells (each quad
+// of an extruded wall); on the target, cut triangles that are coplanar on
+// the input doubles and carry one attribute field (the caller's JoinTest).
+// A crossing point on an edge inside a facet is left out, the two segments
+// meeting there (one ends, one starts, same cells: known from the same
+// signs) joined: no decision changes, only fewer points and triangles.
+//
 // split_cgal.cpp's per-volume corefinement stays as the test oracle.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -45,7 +53,6 @@
 #include <memory>
 #include <numeric>
 #include <span>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "crackkit/fracture_split.hpp"
@@ -615,8 +622,9 @@ std::vector<uint32_t> twins_where(const GeoMesh& g, Join&& join) {
 
 }  // namespace
 
-void find_facets(Walls& walls, const std::vector<Vec3>& pp) {
+void find_facets(Walls& walls) {
   const GeoMesh& g = walls.mesh;
+  const std::vector<Vec3>& pp = g.points;  // in pattern space
   // Joined across an edge held by exactly two triangles, opposite ways, with
   // the same cells, whose four corners are coplanar in pattern space.
   std::vector<uint32_t> twin = twins_where(g, [&](uint32_t t, int k, uint32_t u, int j) {
