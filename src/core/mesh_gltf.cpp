@@ -253,6 +253,17 @@ Material read_material(const tinygltf::Model& model, int index) {
   if (f.size() == 4) m.base_color = {f[0], f[1], f[2], f[3]};
   int tex = g.pbrMetallicRoughness.baseColorTexture.index;
   if (tex >= 0 && static_cast<size_t>(tex) < model.textures.size()) {
+    int sampler = model.textures[static_cast<size_t>(tex)].sampler;
+    if (sampler >= 0 && static_cast<size_t>(sampler) < model.samplers.size()) {
+      auto wrap = [](int mode) {
+        return mode == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE     ? UvWrap::ClampToEdge
+               : mode == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT ? UvWrap::MirroredRepeat
+                                                               : UvWrap::Repeat;
+      };
+      const auto& smp = model.samplers[static_cast<size_t>(sampler)];
+      m.wrap_u = wrap(smp.wrapS);
+      m.wrap_v = wrap(smp.wrapT);
+    }
     int src = model.textures[static_cast<size_t>(tex)].source;
     if (src >= 0 && static_cast<size_t>(src) < model.images.size()) {
       const std::string& uri = model.images[static_cast<size_t>(src)].uri;

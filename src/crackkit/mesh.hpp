@@ -13,11 +13,20 @@
 
 namespace crackkit {
 
+// How a texture coordinate outside [0, 1] samples the texture: glTF's
+// sampler wrapS / wrapT (10497, 33648, 33071); what other formats say, else
+// repeat (their common default).
+enum class UvWrap { Repeat, MirroredRepeat, ClampToEdge };
+
 struct Material {
   std::string name = "default";
   std::array<double, 4> base_color{0.8, 0.8, 0.8, 1.0};  // linear RGBA
   std::string base_color_texture;                         // path/URI, may be empty
+  UvWrap wrap_u = UvWrap::Repeat, wrap_v = UvWrap::Repeat;  // the base colour texture's sampler
 };
+
+// A UV as the texture sees it: each coordinate folded into [0, 1] by its wrap.
+Vec2 wrap_uv(Vec2 uv, UvWrap wrap_u, UvWrap wrap_v);
 
 // Indexed triangles with per-vertex attributes (vertices are split where
 // attributes differ, as glTF does). normals/uvs are either empty or the same
