@@ -111,7 +111,9 @@ std::optional<SurfaceHit> ray_hit(const TargetQueries& q, Vec3 origin, Vec3 dir)
 std::optional<SurfaceHit> ray_hit(const Mesh& m, Vec3 origin, Vec3 dir);
 
 // The (u,v) used to pick a library entry (report §4.4.1): the mesh's own UV at
-// the hit (barycentric) when it has UVs; otherwise a planar projection on the
+// the hit (barycentric) when it has UVs, folded into [0,1] as the hit
+// triangle's material samples its texture (wrap_uv: repeat unless the file
+// says mirrored repeat or clamp); otherwise a planar projection on the
 // two largest axes of the target's bounding box (u along the largest, v along
 // the second, both in [0,1], v = 1 at the top of the box along that axis).
 Vec2 surface_uv(const TargetQueries& q, const SurfaceHit& hit);

@@ -51,7 +51,11 @@ Vec2 surface_uv_in(const Mesh& m, const Bounds& b, const SurfaceHit& hit) {
   if (m.has_uvs() && hit.triangle >= 0) {
     const auto& tr = m.triangles[hit.triangle];
     const Vec3& w = hit.barycentric;
-    return m.uvs[tr[0]] * w.x + m.uvs[tr[1]] * w.y + m.uvs[tr[2]] * w.z;
+    Vec2 uv = m.uvs[tr[0]] * w.x + m.uvs[tr[1]] * w.y + m.uvs[tr[2]] * w.z;
+    // As the texture sees it: a tiled UV (u = 6.25) is the texel at 0.25.
+    const size_t mi = m.tri_material.empty() ? 0 : static_cast<size_t>(m.tri_material[hit.triangle]);
+    if (mi < m.materials.size()) return wrap_uv(uv, m.materials[mi].wrap_u, m.materials[mi].wrap_v);
+    return wrap_uv(uv, UvWrap::Repeat, UvWrap::Repeat);
   }
   int ax[3] = {0, 1, 2};
   Vec3 ext = b.hi - b.lo;
