@@ -19,10 +19,46 @@ std::vector<NamedMesh> read_obj(const std::string& path, const std::string& byte
 std::vector<NamedMesh> read_openmesh(const std::string& path, const std::string& bytes);  // off, ply, stl
 std::vector<NamedMesh> read_gltf(const std::string& path, const std::string& bytes, bool binary);
 
-void write_obj(const std::string& path, const std::vector<NamedMesh>& parts,
-               const std::vector<std::string>& header_comments);
-void write_gltf(const std::string& path, const std::vector<NamedMesh>& parts,
-                const std::vector<std::string>& header_comments, bool binary);
+void write_obj(const std::string& path, const std::vector<NamedMesh>& parts, const MeshWriteOptions& options);
+void write_gltf(const std::string& path, const std::vector<NamedMesh>& parts, const MeshWriteOptions& options,
+                bool binary);
+
+// Textures on their way into an output (mesh_texture.cpp): where each
+// material's base colour image comes from, what the output holds of it, and
+// the copies written beside the output (docs/formats.md, "Textures in mesh
+// outputs"). One per write; each texture is resolved, warned about and
+// copied once.
+class OutputTextures {
+ public:
+  // gltf: only PNG and JPEG images can be carried (a warning drops others).
+  OutputTextures(const std::string& output_path, const MeshWriteOptions& options, bool gltf);
+  // GLB: the image to embed, null when the material has none or it cannot
+  // be carried (warned). The same source gives the same pointer.
+  std::shared_ptr<const TextureImage> embed(const Material& m);
+  // .gltf (a URI, percent-encoded) or .mtl (a path): the reference relative
+  // to the output, copying the image into the output's folder when it is not
+  // already in it; "" when there is none (warned).
+  std::string reference(const Material& m);
+
+ private:
+  struct Source {
+    std::shared_ptr<const TextureImage> image;  // null: not readable (warned)
+    std::string file;                           // "" for an embedded image
+  };
+  const Source& source(const Material& m);
+  std::string place_copy(const std::string& name, const TextureImage& image, const std::string& from);
+  void warn(const std::string& msg) const;
+  std::string out_dir_;
+  const MeshWriteOptions& options_;
+  bool gltf_;
+  std::map<std::string, Source> sources_;
+  std::map<std::string, std::string> references_;
+};
+
+// "image/png" or "image/jpeg" by the bytes' signature, else "".
+std::string image_mime(const std::string& bytes);
+// RFC 3986 percent-decoding (what glTF URIs use); malformed escapes kept.
+std::string percent_decode(const std::string& uri);
 
 // Shortest round-trip decimal of a double ("-0" written as "0").
 inline std::string fmt_double(double v) {

@@ -5,11 +5,17 @@
 // node transforms applied, normals by the inverse-transpose, winding flipped
 // under mirroring transforms; TEXCOORD_0, NORMAL and the material of each
 // primitive kept. Accessors are bounds-checked here (tinygltf does not check
-// accessor ranges against their buffer views).
+// accessor ranges against their buffer views). Base colour images are not
+// decoded: an external one is named by its URI (and the file it resolves to
+// from the file's folder), an embedded one (bufferView, data: URI) is kept
+// as its bytes in Material::base_color_image; the sampler's wrap is kept.
 //
 // Writing: docs/format-mesh.md. One buffer; one bufferView per accessor
 // (tightly packed, so no byteStride); POSITION with min/max; UNSIGNED_INT
-// indices; one node per part with translation and extras; byte-stable JSON
+// indices; one node per part with translation and extras; textures as
+// mesh.hpp's write_meshes says (GLB: image bufferViews after the geometry's,
+// .gltf: URIs relative to the output; a sampler only for a non-repeat wrap);
+// byte-stable JSON
 // (tinygltf serialises through nlohmann::json, whose objects keep sorted keys).
 #include <tiny_gltf.h>  // TinyGLTF::TinyGLTF is a shared library: no TINYGLTF_IMPLEMENTATION
 
@@ -32,8 +38,15 @@ namespace crackkit::detail {
 
 namespace {
 
-// Images are not decoded: only their URI is kept as the material's texture.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+// Images are not decoded. A data: URI's bytes (tinygltf decodes the base64
+// and hands them here) are kept by image index; bufferView images are read
+// from the model afterwards (bounds-checked there); external files are left
+// where they are (the material names the file).
+bool keep_image(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
+                const unsigned char* bytes, int size, void* user) {
+  if (image->bufferView < 0 && image->uri.empty() && bytes && size > 0)
+    (*static_cast<std::map<int, std::string>*>(user))[index] = std::string(reinterpret_cast<const char*>(bytes),
+                                                                          static_cast<size_t>(size));
   return true;
 }
 
@@ -244,7 +257,53 @@ class Reader {
   std::string file_;
 };
 
-Material read_material(const tinygltf::Model& model, int index) {
+// What read_material needs to give a material its image: the file's folder
+// (external URIs), its stem (names for unnamed embedded images), the data:
+// URI bytes, and one TextureImage per embedded image (shared by materials).
+struct Images {
+  std::string base_dir, stem;
+  std::map<int, std::string> data_uri;
+  std::map<int, std::shared_ptr<const TextureImage>> embedded;
+};
+
+// The embedded image `src` (a bufferView or a data: URI), null when it has
+// none or its bufferView lies outside its buffer (then the material keeps
+// only its colour).
+std::shared_ptr<const TextureImage> embedded_image(const tinygltf::Model& model, int src, Images& images) {
+  auto it = images.embedded.find(src);
+  if (it != images.embedded.end()) return it->second;
+  const auto& img = model.images[static_cast<size_t>(src)];
+  std::shared_ptr<const TextureImage> out;
+  std::string bytes;
+  bool have = false;
+  if (img.bufferView >= 0) {
+    if (static_cast<size_t>(img.bufferView) < model.bufferViews.size()) {
+      const auto& view = model.bufferViews[static_cast<size_t>(img.bufferView)];
+      if (view.buffer >= 0 && static_cast<size_t>(view.buffer) < model.buffers.size()) {
+        const auto& buf = model.buffers[static_cast<size_t>(view.buffer)].data;
+        if (view.byteLength > 0 && view.byteOffset <= buf.size() && view.byteLength <= buf.size() - view.byteOffset) {
+          bytes.assign(reinterpret_cast<const char*>(buf.data() + view.byteOffset), view.byteLength);
+          have = true;
+        }
+      }
+    }
+  } else {
+    auto d = images.data_uri.find(src);
+    if (d != images.data_uri.end()) {
+      bytes = d->second;
+      have = true;
+    }
+  }
+  if (have) {
+    std::string mime = image_mime(bytes);
+    if (mime.empty()) mime = img.mimeType;
+    out = std::make_shared<const TextureImage>(TextureImage{mime, std::move(bytes)});
+  }
+  images.embedded.emplace(src, out);
+  return out;
+}
+
+Material read_material(const tinygltf::Model& model, int index, Images& images) {
   Material m;
   if (index < 0 || static_cast<size_t>(index) >= model.materials.size()) return m;
   const auto& g = model.materials[static_cast<size_t>(index)];
@@ -266,8 +325,17 @@ Material read_material(const tinygltf::Model& model, int index) {
     }
     int src = model.textures[static_cast<size_t>(tex)].source;
     if (src >= 0 && static_cast<size_t>(src) < model.images.size()) {
-      const std::string& uri = model.images[static_cast<size_t>(src)].uri;
-      if (uri.rfind("data:", 0) != 0) m.base_color_texture = uri;
+      const auto& img = model.images[static_cast<size_t>(src)];
+      if (!img.uri.empty() && img.uri.rfind("data:", 0) != 0) {
+        m.base_color_texture = img.uri;
+        m.base_color_texture_file = (fs::path(images.base_dir) / percent_decode(img.uri)).lexically_normal().string();
+      } else if (auto e = embedded_image(model, src, images)) {
+        m.base_color_image = e;
+        m.base_color_texture =
+            !img.name.empty() ? img.name
+                              : images.stem + "_image" + std::to_string(src) +
+                                    (e->mime_type == "image/jpeg" ? ".jpg" : e->mime_type == "image/png" ? ".png" : "");
+      }
     }
   }
   return m;
@@ -278,11 +346,14 @@ Material read_material(const tinygltf::Model& model, int index) {
 std::vector<NamedMesh> read_gltf(const std::string& path, const std::string& bytes, bool binary) {
   const std::string file = display_name(path);
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(skip_image, nullptr);
+  Images images;
+  loader.SetImageLoader(keep_image, &images.data_uri);
   tinygltf::Model model;
   std::string err, warn;
   std::string base_dir = path == "-" ? std::string(".") : fs::path(path).parent_path().string();
   if (base_dir.empty()) base_dir = ".";
+  images.base_dir = base_dir;
+  images.stem = path == "-" ? std::string("stdin") : fs::path(path).stem().string();
   bool ok;
   if (bytes.size() > 0xffffffffu) fail_input(file, "file too large for glTF");
   if (binary) {
@@ -411,7 +482,7 @@ std::vector<NamedMesh> read_gltf(const std::string& path, const std::string& byt
           }
         }
         auto [it, fresh] = mat_local.emplace(prim.material, static_cast<int>(m.materials.size()));
-        if (fresh) m.materials.push_back(read_material(model, prim.material));
+        if (fresh) m.materials.push_back(read_material(model, prim.material, images));
         T.mat = it->second;
         tri_lists.push_back(std::move(T));
       }
@@ -484,8 +555,9 @@ int add_accessor(tinygltf::Model& model, int view, int component, int type, size
 
 }  // namespace
 
-void write_gltf(const std::string& path, const std::vector<NamedMesh>& parts,
-                const std::vector<std::string>& header_comments, bool binary) {
+void write_gltf(const std::string& path, const std::vector<NamedMesh>& parts, const MeshWriteOptions& options,
+                bool binary) {
+  const auto& header_comments = options.header_comments;
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = std::string("crackkit ") + kVersion;
@@ -498,11 +570,75 @@ void write_gltf(const std::string& path, const std::vector<NamedMesh>& parts,
   }
   std::vector<unsigned char> buf;
 
+  // Textures: a GLB embeds the images (their bufferViews after the
+  // geometry's), a .gltf references them relative to itself (mesh_texture.cpp).
+  OutputTextures textures(path, options, /*gltf=*/true);
+  std::map<std::string, int> image_index;                 // by source (embedded bytes or URI)
+  std::vector<std::shared_ptr<const TextureImage>> embedded;  // per image, GLB only
+  std::map<std::pair<int, int>, int> sampler_index;        // by (wrapS, wrapT)
+  std::map<std::pair<int, int>, int> texture_index;        // by (image, sampler)
+  auto gl_wrap = [](UvWrap w) {
+    return w == UvWrap::ClampToEdge      ? TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE
+           : w == UvWrap::MirroredRepeat ? TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT
+                                         : TINYGLTF_TEXTURE_WRAP_REPEAT;
+  };
+  // The texture index for a material, -1 for none (or one that cannot be carried).
+  auto texture_of = [&](const Material& m) {
+    if (m.base_color_texture.empty() && !m.base_color_image) return -1;
+    std::string key;
+    std::shared_ptr<const TextureImage> bytes;
+    if (binary) {
+      bytes = textures.embed(m);
+      if (!bytes) return -1;
+      key = "embedded:" + std::to_string(reinterpret_cast<uintptr_t>(bytes.get()));
+    } else {
+      key = textures.reference(m);
+      if (key.empty()) return -1;
+    }
+    auto im = image_index.find(key);
+    if (im == image_index.end()) {
+      tinygltf::Image img;
+      if (binary) {
+        img.mimeType = image_mime(bytes->bytes);
+        img.name = fs::path(m.base_color_texture).filename().string();  // read back as the texture's name
+        embedded.push_back(bytes);
+      } else {
+        img.uri = key;
+      }
+      model.images.push_back(img);
+      im = image_index.emplace(key, static_cast<int>(model.images.size()) - 1).first;
+    }
+    int sampler = -1;
+    if (m.wrap_u != UvWrap::Repeat || m.wrap_v != UvWrap::Repeat) {
+      auto w = std::make_pair(gl_wrap(m.wrap_u), gl_wrap(m.wrap_v));
+      auto sm = sampler_index.find(w);
+      if (sm == sampler_index.end()) {
+        tinygltf::Sampler smp;
+        smp.wrapS = w.first;
+        smp.wrapT = w.second;
+        model.samplers.push_back(smp);
+        sm = sampler_index.emplace(w, static_cast<int>(model.samplers.size()) - 1).first;
+      }
+      sampler = sm->second;
+    }
+    auto tx = texture_index.find({im->second, sampler});
+    if (tx == texture_index.end()) {
+      tinygltf::Texture tex;
+      tex.source = im->second;
+      tex.sampler = sampler;
+      model.textures.push_back(tex);
+      tx = texture_index.emplace(std::make_pair(im->second, sampler), static_cast<int>(model.textures.size()) - 1).first;
+    }
+    return tx->second;
+  };
+
   // Materials shared by all parts, unique by content, in order of first use.
-  std::map<std::tuple<std::string, std::array<double, 4>, std::string>, int> mat_index;
-  std::map<std::string, int> image_index;
+  std::map<std::tuple<std::string, std::array<double, 4>, std::string, int, int, const void*, std::string>, int>
+      mat_index;
   auto material_of = [&](const Material& m) {
-    auto key = std::make_tuple(m.name, m.base_color, m.base_color_texture);
+    auto key = std::make_tuple(m.name, m.base_color, m.base_color_texture, static_cast<int>(m.wrap_u),
+                               static_cast<int>(m.wrap_v), static_cast<const void*>(m.base_color_image.get()),
+                               m.base_color_texture_file);
     auto it = mat_index.find(key);
     if (it != mat_index.end()) return it->second;
     tinygltf::Material g;
@@ -511,19 +647,8 @@ void write_gltf(const std::string& path, const std::vector<NamedMesh>& parts,
     g.pbrMetallicRoughness.metallicFactor = 0.0;  // ceramics, glass, stone, wood: dielectrics
     g.pbrMetallicRoughness.roughnessFactor = 0.8;
     if (m.base_color[3] < 1.0) g.alphaMode = "BLEND";
-    if (!m.base_color_texture.empty()) {
-      auto im = image_index.find(m.base_color_texture);
-      if (im == image_index.end()) {
-        tinygltf::Image img;
-        img.uri = m.base_color_texture;
-        model.images.push_back(img);
-        tinygltf::Texture tex;
-        tex.source = static_cast<int>(model.images.size()) - 1;
-        model.textures.push_back(tex);
-        im = image_index.emplace(m.base_color_texture, static_cast<int>(model.textures.size()) - 1).first;
-      }
-      g.pbrMetallicRoughness.baseColorTexture.index = im->second;
-    }
+    int tex = texture_of(m);
+    if (tex >= 0) g.pbrMetallicRoughness.baseColorTexture.index = tex;
     model.materials.push_back(g);
     int id = static_cast<int>(model.materials.size()) - 1;
     mat_index.emplace(key, id);
@@ -603,6 +728,8 @@ void write_gltf(const std::string& path, const std::vector<NamedMesh>& parts,
     model.nodes.push_back(node);
     scene.nodes.push_back(static_cast<int>(model.nodes.size()) - 1);
   }
+  for (size_t i = 0; i < embedded.size(); ++i)  // images last, in image order (no target: not vertex data)
+    model.images[i].bufferView = add_view(model, buf, embedded[i]->bytes.data(), embedded[i]->bytes.size(), 0);
   while (buf.size() % 4) buf.push_back(0);
   tinygltf::Buffer b;
   b.data = std::move(buf);
@@ -611,6 +738,7 @@ void write_gltf(const std::string& path, const std::vector<NamedMesh>& parts,
   model.defaultScene = 0;
 
   tinygltf::TinyGLTF writer;
+  writer.SetImageWriter(nullptr, nullptr);  // images are written as they are (no re-encoding, no data: URIs)
   std::ostringstream out;
   if (!writer.WriteGltfSceneToStream(&model, out, /*pretty=*/!binary, binary))
     fail_write(path, "tinygltf could not serialise the scene");

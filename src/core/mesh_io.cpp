@@ -169,6 +169,10 @@ Mesh read_mesh(const std::string& path) { return merge_parts(read_mesh_parts(pat
 
 void write_meshes(const std::string& path, const std::vector<NamedMesh>& parts,
                   const std::vector<std::string>& header_comments) {
+  write_meshes(path, parts, MeshWriteOptions{header_comments, {}});
+}
+
+void write_meshes(const std::string& path, const std::vector<NamedMesh>& parts, const MeshWriteOptions& options) {
   const std::string ext = extension_lower(path);
   if (ext != "obj" && ext != "gltf" && ext != "glb" && path != "-")
     fail_usage(path + ": cannot write meshes as '." + ext + "' (use .obj, .gltf or .glb)");
@@ -193,9 +197,9 @@ void write_meshes(const std::string& path, const std::vector<NamedMesh>& parts,
       if (!finite(v + p.translation)) fail_input(display_name(path), what + ": non-finite coordinate");
   }
   if (ext == "gltf" || ext == "glb") {
-    detail::write_gltf(path, parts, header_comments, ext == "glb");
+    detail::write_gltf(path, parts, options, ext == "glb");
   } else {
-    detail::write_obj(path, parts, header_comments);  // "-" writes OBJ to stdout
+    detail::write_obj(path, parts, options);  // "-" writes OBJ to stdout
   }
 }
 

@@ -349,6 +349,8 @@ std::vector<NamedMesh> read_obj(const std::string& file, const std::string& byte
         if (it != mtl.end()) {
           m.base_color = it->second.colour;
           m.base_color_texture = it->second.texture;
+          if (!m.base_color_texture.empty())  // map_Kd is relative to the OBJ's folder
+            m.base_color_texture_file = (dir / m.base_color_texture).lexically_normal().string();
         }
       }
       lm[slot] = static_cast<int>(part_mats[p].size());
@@ -371,11 +373,12 @@ std::vector<NamedMesh> read_obj(const std::string& file, const std::string& byte
 namespace {
 
 struct MaterialTable {
-  std::vector<Material> list;  // unique by (name, colour, texture), names made unique
-  std::map<std::tuple<std::string, std::array<double, 4>, std::string>, int> index;
+  std::vector<Material> list;  // unique by (name, colour, texture and its image), names made unique
+  std::map<std::tuple<std::string, std::array<double, 4>, std::string, const void*, std::string>, int> index;
   std::map<std::string, int> name_uses;
   int add(const Material& m) {
-    auto key = std::make_tuple(m.name, m.base_color, m.base_color_texture);
+    auto key = std::make_tuple(m.name, m.base_color, m.base_color_texture,
+                               static_cast<const void*>(m.base_color_image.get()), m.base_color_texture_file);
     auto it = index.find(key);
     if (it != index.end()) return it->second;
     Material u = m;
@@ -407,8 +410,8 @@ void header(std::string& out, const std::vector<std::string>& comments) {
 
 }  // namespace
 
-void write_obj(const std::string& path, const std::vector<NamedMesh>& parts,
-               const std::vector<std::string>& header_comments) {
+void write_obj(const std::string& path, const std::vector<NamedMesh>& parts, const MeshWriteOptions& options) {
+  const auto& header_comments = options.header_comments;
   MaterialTable table;
   std::vector<std::vector<int>> remap(parts.size());
   for (size_t p = 0; p < parts.size(); ++p)
@@ -460,12 +463,14 @@ void write_obj(const std::string& path, const std::vector<NamedMesh>& parts,
   if (with_mtl) {
     std::string mtl;
     header(mtl, header_comments);
+    OutputTextures textures(path, options, /*gltf=*/false);  // map_Kd relative to the output (mesh_texture.cpp)
     for (const Material& m : table.list) {
       mtl += "newmtl " + m.name + "\n";
       mtl += "Kd " + fmt_double(m.base_color[0]) + " " + fmt_double(m.base_color[1]) + " " +
              fmt_double(m.base_color[2]) + "\n";
       mtl += "d " + fmt_double(m.base_color[3]) + "\n";
-      if (!m.base_color_texture.empty()) mtl += "map_Kd " + m.base_color_texture + "\n";
+      std::string map = textures.reference(m);
+      if (!map.empty()) mtl += "map_Kd " + map + "\n";
     }
     write_file_atomic(mtl_path.string(), mtl);
   }

@@ -5,6 +5,8 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,11 +20,28 @@ namespace crackkit {
 // repeat (their common default).
 enum class UvWrap { Repeat, MirroredRepeat, ClampToEdge };
 
+// An image file's bytes as a material carries them (encoded, never decoded).
+struct TextureImage {
+  std::string mime_type;  // "image/png", "image/jpeg", ... ("" = unknown)
+  std::string bytes;      // the encoded file
+};
+
 struct Material {
   std::string name = "default";
   std::array<double, 4> base_color{0.8, 0.8, 0.8, 1.0};  // linear RGBA
   std::string base_color_texture;                         // path/URI, may be empty
   UvWrap wrap_u = UvWrap::Repeat, wrap_v = UvWrap::Repeat;  // the base colour texture's sampler
+  // Where the writers get the base colour texture's image (docs/formats.md,
+  // "Textures in mesh outputs"). An image the input embedded (a GLB
+  // bufferView, a data: URI) is carried here, its bytes shared by every copy
+  // of the material; base_color_texture is then a file name for it (the
+  // glTF image's name, else "<input stem>_image<N>.png|jpg").
+  std::shared_ptr<const TextureImage> base_color_image{};
+  // Otherwise the file base_color_texture names, as the reader resolved it
+  // against the input's folder (a path as this process sees it). Both empty
+  // (a material made in code): base_color_texture is looked for relative to
+  // the output's folder.
+  std::string base_color_texture_file{};
 };
 
 // A UV as the texture sees it: each coordinate folded into [0, 1] by its wrap.
@@ -82,8 +101,26 @@ void validate_mesh(const Mesh& m, const std::string& file);
 // beside it when there are materials), .gltf (embedded buffer), .glb.
 // Atomic (files.hpp); deterministic bytes. `header_comments` go into OBJ "#"
 // lines and glTF asset.extras.
+//
+// Textures (docs/formats.md, "Textures in mesh outputs"): a GLB embeds each
+// material's base colour image (PNG or JPEG) in a bufferView; a .gltf and an
+// OBJ's .mtl reference it relative to the output, copied into the output's
+// folder unless it is already in that folder or below it (an existing file
+// of the same name with other bytes is never overwritten: the copy takes the
+// name "<stem>-2.<ext>", ..., with a warning). A texture that cannot be read
+// (or, for glTF, is neither PNG nor JPEG) is a warning and the material is
+// written without it, its colour kept. A non-repeat wrap becomes a glTF
+// sampler.
 void write_meshes(const std::string& path, const std::vector<NamedMesh>& parts,
                   const std::vector<std::string>& header_comments = {});
+
+struct MeshWriteOptions {
+  std::vector<std::string> header_comments;
+  // Receives each warning (one line, no "warning:" prefix); null: they go to
+  // stderr as "warning: ..." lines.
+  std::function<void(const std::string&)> warn;
+};
+void write_meshes(const std::string& path, const std::vector<NamedMesh>& parts, const MeshWriteOptions& options);
 
 // Geometry measures used by tests and tools (double precision).
 double signed_volume(const Mesh& m);

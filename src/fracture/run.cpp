@@ -332,7 +332,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
   if (!job.manifest.empty()) header.push_back("manifest: " + relative_to(job.manifest, job.output));
   std::string manifest_text = dump_canonical(manifest);
   // Outputs: pieces, then manifest, then picture; a later failure removes the earlier ones.
-  write_meshes(job.output, pieces_to_named_meshes(result), header);
+  write_meshes(job.output, pieces_to_named_meshes(result), MeshWriteOptions{header, warn});  // texture warnings too
   try {
     if (!job.manifest.empty()) write_file_atomic(job.manifest, manifest_text);
     if (!job.debug_png.empty()) draw_pieces(result, first_pl, job.options.interior_material, job.debug_png);

@@ -51,9 +51,19 @@ std::string read_error(const std::string& path) {
   return e;
 }
 
+// A 1x1 RGB PNG.
+const std::string kTinyPng(
+    "\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x00\x01\x00\x00\x00\x01\x08\x02"
+    "\x00\x00\x00\x90\x77\x53\xde\x00\x00\x00\x0c\x49\x44\x41\x54\x78\x9c\x63\xf8\xdf\xc0\x00\x00\x04\x01\x01"
+    "\x80\xc5\x2a\x18\x5d\x00\x00\x00\x00\x49\x45\x4e\x44\xae\x42\x60\x82",
+    69);
+
 // A unit cube [0,1]^3 with per-face normals and UVs (24 vertices) and two
-// materials (the top face is "lid", the rest "body"), outward CCW.
+// materials (the top face is "lid", the rest "body"), outward CCW. The lid's
+// texture lid.png is in the scratch folder, where the meshes are written (a
+// material made in code has its texture looked for beside the output).
 Mesh cube() {
+  if (!fs::exists(scratch("lid.png"))) write_text("lid.png", kTinyPng);
   Mesh m;
   m.materials = {Material{"body", {0.8, 0.2, 0.1, 1.0}, ""}, Material{"lid", {0.1, 0.3, 0.9, 0.5}, "lid.png"}};
   struct Face {
@@ -203,8 +213,8 @@ TEST(MeshObj, WrittenLayout) {
 // Every refusal names the file and says what is wrong in one line.
 TEST(MeshErrors, ObjErrorTextsArePinned) {
   EXPECT_EQ(read_error(scratch("missing.obj").string()), "missing.obj: cannot open: No such file or directory");
-  EXPECT_EQ(read_error(write_text("m.xyz", "")), "m.xyz: unknown mesh format '.xyz' (known: .obj .off .ply .stl .gltf .glb)");
-  EXPECT_EQ(read_error(write_text("noext", "")), "noext: unknown mesh format (no extension; known: .obj .off .ply .stl .gltf .glb)");
+  EXPECT_EQ(read_error(write_text("m.xyz", "")), "m.xyz: unknown mesh format '.xyz' (known: .obj .off .ply .stl .gltf .glb .fbx .dae .x .3ds)");
+  EXPECT_EQ(read_error(write_text("noext", "")), "noext: unknown mesh format (no extension; known: .obj .off .ply .stl .gltf .glb .fbx .dae .x .3ds)");
   EXPECT_EQ(read_error(write_text("empty.obj", "# nothing\nv 0 0 0\n")), "empty.obj: empty mesh: no triangles");
   EXPECT_EQ(read_error(write_text("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 5\n")),
             "range.obj: line 4: vertex index 5 out of range (file has 3 vertices)");
