@@ -3,7 +3,7 @@
 # Idempotent: asks dpkg first and only runs apt-get when something is missing.
 set -euo pipefail
 pkgs=(cmake ninja-build g++ pkg-config
-  libopenimageio-dev openimageio-tools libopencv-core-dev
+  libopenimageio-dev openimageio-tools libopencv-core-dev libassimp-dev assimp-utils
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libopenmesh-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libjpeg62-turbo-dev libssl-dev
   libglfw3-dev libgl-dev libglew-dev xvfb xauth mesa-utils libosmesa6-dev

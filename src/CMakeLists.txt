@@ -19,12 +19,13 @@ endfunction()
 
 # core: errors, files, JSON, RNG, CLI, images, meshes and their IO, drawing.
 # Images: stb_image/stb_image_write built in; OpenImageIO only in the module
-# below, which core loads with dlopen() when a file needs it (docs/formats.md).
+# below, which core loads with dlopen() when a file needs it (docs/formats.md);
+# likewise Assimp for the mesh formats it reads (docs/format-mesh.md).
 crackkit_component(core nlohmann_json::nlohmann_json CLI11::CLI11
   OpenMeshCore TinyGLTF::TinyGLTF Threads::Threads OpenSSL::Crypto ${CMAKE_DL_LIBS})
 target_compile_definitions(crackkit_core PUBLIC _USE_MATH_DEFINES)
 target_compile_definitions(crackkit_core PRIVATE
-  CRACKKIT_OIIO_MODULE_INSTALLED="${CMAKE_INSTALL_PREFIX}/lib/crackkit")
+  CRACKKIT_MODULE_DIR_INSTALLED="${CMAKE_INSTALL_PREFIX}/lib/crackkit")
 # The OpenImageIO module: build/lib/crackkit/ beside build/bin/ (and
 # PREFIX/lib/crackkit/ when installed), found relative to the tool.
 if(CRACKKIT_SANITIZE)
@@ -46,6 +47,23 @@ install(TARGETS crackkit_oiio LIBRARY DESTINATION lib/crackkit)
 # Every tool that reads images needs the module built beside it.
 if(NOT CRACKKIT_SANITIZE)
   add_dependencies(crackkit_core crackkit_oiio)
+endif()
+# The Assimp module (FBX, COLLADA, .x, 3DS meshes), built and found as the
+# OpenImageIO one; sanitized builds link it for the same LeakSanitizer reason.
+if(CRACKKIT_SANITIZE)
+  add_library(crackkit_assimp SHARED assimp/assimp_module.cpp)
+  target_link_libraries(crackkit_core PUBLIC crackkit_assimp)
+  target_compile_definitions(crackkit_core PRIVATE CRACKKIT_ASSIMP_LINKED)
+else()
+  add_library(crackkit_assimp MODULE assimp/assimp_module.cpp)
+endif()
+target_include_directories(crackkit_assimp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crackkit_assimp PRIVATE assimp::assimp)
+set_target_properties(crackkit_assimp PROPERTIES PREFIX "lib" OUTPUT_NAME crackkit_assimp
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/crackkit)
+install(TARGETS crackkit_assimp LIBRARY DESTINATION lib/crackkit)
+if(NOT CRACKKIT_SANITIZE)
+  add_dependencies(crackkit_core crackkit_assimp)
 endif()
 # grow: crackgrow + cracklayer.
 crackkit_component(grow crackkit_core)

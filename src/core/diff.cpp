@@ -224,7 +224,7 @@ void entity_counts(const Json& a, const Json& b, std::vector<std::string>& out) 
 }
 
 const std::set<std::string>& mesh_exts() {
-  static const std::set<std::string> s = {"obj", "off", "ply", "stl", "gltf", "glb"};
+  static const std::set<std::string> s(mesh_read_formats().begin(), mesh_read_formats().end());
   return s;
 }
 
@@ -322,9 +322,11 @@ DiffReport diff_files_rec(const std::string& a, const std::string& b, const Diff
   const std::string na = display_name(a), nb = display_name(b);
   std::string ka = kind_of(a), kb = kind_of(b);
   for (const auto& [k, n] : {std::pair{ka, na}, std::pair{kb, nb}})
-    if (k.empty())
-      throw Error(Exit::Usage, n,
-                  "not a file crackdiff compares (crackkit .json, or a mesh: .obj .off .ply .stl .gltf .glb)");
+    if (k.empty()) {
+      std::string known;
+      for (const auto& e : mesh_read_formats()) known += " ." + e;
+      throw Error(Exit::Usage, n, "not a file crackdiff compares (crackkit .json, or a mesh:" + known + ")");
+    }
   if (ka != kb)
     throw Error(Exit::Usage, "", na + " is " + (ka == "mesh" ? "a mesh" : "JSON") + " but " + nb + " is " +
                                      (kb == "mesh" ? "a mesh" : "JSON") + ": different formats");

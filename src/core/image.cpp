@@ -36,12 +36,9 @@
 #include "crackkit/files.hpp"
 #include "crackkit/imageio_module.h"
 #include "crackkit/json.hpp"
+#include "crackkit/module.hpp"
 #include "jpeg_io.hpp"
 #include "stb_io.hpp"
-
-#ifndef CRACKKIT_OIIO_MODULE_INSTALLED
-#define CRACKKIT_OIIO_MODULE_INSTALLED ""
-#endif
 
 #ifdef CRACKKIT_OIIO_LINKED
 // Sanitized builds link the module (src/CMakeLists.txt): this reference keeps
@@ -92,50 +89,19 @@ struct OiioModule {
   std::string error;  // why it could not be loaded ("" when loaded)
 };
 
-std::string exe_dir() {
-  char buf[4096];
-  ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) return "";
-  std::string p(buf, static_cast<size_t>(n));
-  size_t slash = p.rfind('/');
-  return slash == std::string::npos ? "" : p.substr(0, slash);
-}
-
 const OiioModule& oiio_module() {
   static OiioModule m;
   static std::once_flag once;
   std::call_once(once, [] {
-    constexpr const char* kName = "libcrackkit_oiio.so";
-    std::vector<std::string> tries;
-    if (const char* env = std::getenv("CRACKKIT_OIIO_MODULE"); env && *env) {
-      tries.push_back(env);
-    } else {
-      std::string dir = exe_dir();
-      // build/bin/tool -> build/lib/crackkit/; PREFIX/bin/tool -> PREFIX/lib/crackkit/
-      if (!dir.empty()) tries.push_back(dir + "/../lib/crackkit/" + kName);
-      if (*CRACKKIT_OIIO_MODULE_INSTALLED) tries.push_back(std::string(CRACKKIT_OIIO_MODULE_INSTALLED) + "/" + kName);
-    }
-    std::string first_error;
-    for (const std::string& path : tries) {
-      if (::access(path.c_str(), F_OK) != 0 && !first_error.empty()) continue;
-      void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-      if (!h) {
-        if (first_error.empty()) first_error = one_line(::dlerror());
-        continue;
-      }
+    open_module("libcrackkit_oiio.so", "CRACKKIT_OIIO_MODULE", "OpenImageIO", [](void* h) {
       auto abi = reinterpret_cast<decltype(&crackkit_oiio_abi)>(::dlsym(h, "crackkit_oiio_abi"));
       m.read = reinterpret_cast<decltype(m.read)>(::dlsym(h, "crackkit_oiio_read"));
       m.free = reinterpret_cast<decltype(m.free)>(::dlsym(h, "crackkit_oiio_free"));
       m.resize_box = reinterpret_cast<decltype(m.resize_box)>(::dlsym(h, "crackkit_oiio_resize_box"));
-      if (!abi || abi() != CRACKKIT_OIIO_ABI || !m.read || !m.free || !m.resize_box) {
-        m.read = nullptr;
-        first_error = path + ": not a crackkit OpenImageIO module of this version";
-        continue;
-      }
-      m.error.clear();
-      return;
-    }
-    m.error = first_error.empty() ? std::string(kName) + " not found" : first_error;
+      if (abi && abi() == CRACKKIT_OIIO_ABI && m.read && m.free && m.resize_box) return true;
+      m.read = nullptr;
+      return false;
+    }, m.error);
   });
   return m;
 }

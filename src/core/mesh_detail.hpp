@@ -18,6 +18,7 @@ namespace crackkit::detail {
 std::vector<NamedMesh> read_obj(const std::string& path, const std::string& bytes);
 std::vector<NamedMesh> read_openmesh(const std::string& path, const std::string& bytes);  // off, ply, stl
 std::vector<NamedMesh> read_gltf(const std::string& path, const std::string& bytes, bool binary);
+std::vector<NamedMesh> read_assimp(const std::string& path, const std::string& bytes);  // fbx, dae, x, 3ds
 
 void write_obj(const std::string& path, const std::vector<NamedMesh>& parts, const MeshWriteOptions& options);
 void write_gltf(const std::string& path, const std::vector<NamedMesh>& parts, const MeshWriteOptions& options,

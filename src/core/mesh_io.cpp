@@ -1,5 +1,6 @@
 // Mesh IO entry points: format dispatch by extension, validation, merging.
-// The formats themselves: mesh_obj.cpp, mesh_openmesh.cpp, mesh_gltf.cpp.
+// The formats themselves: mesh_obj.cpp, mesh_openmesh.cpp, mesh_gltf.cpp,
+// mesh_assimp.cpp (FBX, COLLADA, DirectX .x, 3DS through the Assimp module).
 #include <cmath>
 #include <map>
 
@@ -51,12 +52,10 @@ namespace {
 
 bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-const char* kKnown = ".obj .off .ply .stl .gltf .glb";
-
 }  // namespace
 
 const std::vector<std::string>& mesh_read_formats() {
-  static const std::vector<std::string> f = {"obj", "off", "ply", "stl", "gltf", "glb"};
+  static const std::vector<std::string> f = {"obj", "off", "ply", "stl", "gltf", "glb", "fbx", "dae", "x", "3ds"};
   return f;
 }
 
@@ -96,16 +95,20 @@ std::vector<NamedMesh> read_mesh_parts(const std::string& path) {
   bool known = false;
   for (const auto& f : mesh_read_formats()) known = known || f == ext;
   if (!known) {
-    fail_input(shown, ext.empty() ? std::string("unknown mesh format (no extension; known: ") + kKnown + ")"
-                                  : "unknown mesh format '." + ext + "' (known: " + kKnown + ")");
+    std::string list;
+    for (const auto& f : mesh_read_formats()) list += (list.empty() ? "." : " .") + f;
+    fail_input(shown, ext.empty() ? std::string("unknown mesh format (no extension; known: ") + list + ")"
+                                  : "unknown mesh format '." + ext + "' (known: " + list + ")");
   }
   std::vector<NamedMesh> parts;
   if (ext == "obj") {
     parts = detail::read_obj(shown, read_file(path));
   } else if (ext == "gltf" || ext == "glb") {
     parts = detail::read_gltf(path, read_file(path), ext == "glb");
-  } else {
+  } else if (ext == "off" || ext == "ply" || ext == "stl") {
     parts = detail::read_openmesh(path, read_file(path));  // read first: the plain "cannot open" message
+  } else {
+    parts = detail::read_assimp(path, read_file(path));  // read first: no module load for a missing file
   }
   if (parts.empty()) fail_input(shown, "empty mesh: no triangles");
   for (auto& p : parts) {

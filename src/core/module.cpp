@@ -1,0 +1,64 @@
+// Finding and loading crackkit's optional modules (crackkit/module.hpp).
+#include "crackkit/module.hpp"
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <vector>
+
+#ifndef CRACKKIT_MODULE_DIR_INSTALLED
+#define CRACKKIT_MODULE_DIR_INSTALLED ""
+#endif
+
+namespace crackkit {
+
+namespace {
+std::string exe_dir() {
+  char buf[4096];
+  ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return "";
+  std::string p(buf, static_cast<size_t>(n));
+  size_t slash = p.rfind('/');
+  return slash == std::string::npos ? "" : p.substr(0, slash);
+}
+
+// A tool's error is one line; dlerror() may hold several.
+std::string one_line(std::string e) {
+  while (!e.empty() && (e.back() == '\n' || e.back() == ' ')) e.pop_back();
+  for (size_t p; (p = e.find('\n')) != std::string::npos;) e.replace(p, 1, "; ");
+  return e;
+}
+}  // namespace
+
+void* open_module(const char* file_name, const char* env_var, const char* what,
+                  const std::function<bool(void*)>& bind, std::string& error) {
+  std::vector<std::string> tries;
+  if (const char* env = std::getenv(env_var); env && *env) {
+    tries.push_back(env);
+  } else {
+    std::string dir = exe_dir();
+    // build/bin/tool -> build/lib/crackkit/; PREFIX/bin/tool -> PREFIX/lib/crackkit/
+    if (!dir.empty()) tries.push_back(dir + "/../lib/crackkit/" + file_name);
+    if (*CRACKKIT_MODULE_DIR_INSTALLED) tries.push_back(std::string(CRACKKIT_MODULE_DIR_INSTALLED) + "/" + file_name);
+  }
+  std::string first_error;
+  for (const std::string& path : tries) {
+    if (::access(path.c_str(), F_OK) != 0 && !first_error.empty()) continue;
+    void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+      if (first_error.empty()) first_error = one_line(::dlerror());
+      continue;
+    }
+    if (!bind(h)) {
+      first_error = path + ": not a crackkit " + what + " module of this version";
+      continue;
+    }
+    error.clear();
+    return h;
+  }
+  error = first_error.empty() ? std::string(file_name) + " not found" : first_error;
+  return nullptr;
+}
+
+}  // namespace crackkit
