@@ -81,6 +81,14 @@ std::string read_error(const std::string& path) {
   return "(no error)";
 }
 
+// Shortest round-trip decimal (the .x below holds the box's exact values).
+std::string fmt(double v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v;
+  return o.str();
+}
+
 const Material& material_of(const Mesh& m, size_t t) { return m.materials[static_cast<size_t>(m.tri_material[t])]; }
 
 struct Case {
@@ -147,3 +155,125 @@ TEST(MeshAssimp, DirectXText) { expect_like_source({"x", "x", false, false, true
 TEST(MeshAssimp, Collada) { expect_like_source({"collada", "dae", true, true, false}); }
 TEST(MeshAssimp, FbxAscii) { expect_like_source({"fbxa", "fbx"}); }
 TEST(MeshAssimp, ThreeDS) { expect_like_source({"3ds", "3ds", false, true, true, 0.0, true}); }
+
+// A DirectX file as DirectX writes it, not through Assimp's exporter: left-
+// handed (z of positions and normals negated), clockwise seen from outside,
+// v-down UVs, a named material with a texture, the mesh in a Frame whose
+// matrix (row vectors, translation last) scales by 2 and moves by (1, 2, -3)
+// in its left-handed axes. Read back: the box scaled by 2 about the origin,
+// moved by (1, 2, 3), outward, closed, volume 8 times the box's.
+TEST(MeshAssimp, DirectXLeftHandedFrameAndMaterial) {
+  const Mesh box = read_mesh(data("box.obj"));
+  std::ostringstream x;
+  auto list = [&](size_t n, auto&& item) {
+    for (size_t i = 0; i < n; ++i) x << item(i) << (i + 1 < n ? ",\n" : ";\n");
+  };
+  auto vec = [](Vec3 v) { return fmt(v.x) + ";" + fmt(v.y) + ";" + fmt(-v.z) + ";"; };
+  auto face = [&](size_t t) {
+    const auto& f = box.triangles[t];
+    return "3;" + std::to_string(f[0]) + "," + std::to_string(f[2]) + "," + std::to_string(f[1]) + ";";
+  };
+  x << "xof 0303txt 0032\n"
+    << "Material wood {\n 0.55;0.37;0.2;1.0;;\n 1.0;\n 0.0;0.0;0.0;;\n 0.0;0.0;0.0;;\n"
+    << " TextureFilename { \"wood.png\"; }\n}\n"
+    << "Frame box {\n FrameTransformMatrix {\n  2.0,0.0,0.0,0.0, 0.0,2.0,0.0,0.0, 0.0,0.0,2.0,0.0, 1.0,2.0,-3.0,1.0;;\n }\n"
+    << " Mesh box_mesh {\n" << box.positions.size() << ";\n";
+  list(box.positions.size(), [&](size_t i) { return vec(box.positions[i]); });
+  x << box.triangles.size() << ";\n";
+  list(box.triangles.size(), face);
+  x << "  MeshNormals {\n" << box.normals.size() << ";\n";
+  list(box.normals.size(), [&](size_t i) { return vec(box.normals[i]); });
+  x << box.triangles.size() << ";\n";
+  list(box.triangles.size(), face);
+  x << "  }\n  MeshTextureCoords {\n" << box.uvs.size() << ";\n";
+  list(box.uvs.size(), [&](size_t i) { return fmt(box.uvs[i].x) + ";" + fmt(box.uvs[i].y) + ";"; });
+  x << "  }\n  MeshMaterialList {\n   1;\n" << box.triangles.size() << ";\n";
+  list(box.triangles.size(), [](size_t) { return std::string("0"); });
+  x << "   { wood }\n  }\n }\n}\n";
+  fs::path file = scratch("lh.x");
+  spit(file, x.str());
+
+  const Mesh m = read_mesh(file.string());
+  ASSERT_EQ(m.triangles.size(), box.triangles.size());
+  EXPECT_TRUE(is_closed_manifold(m)) << check_manifold(m).summary();
+  EXPECT_NEAR(signed_volume(m) / (8 * signed_volume(box)), 1.0, 1e-6);
+  ASSERT_TRUE(m.has_normals() && m.has_uvs());
+  for (size_t i = 0; i < box.positions.size(); ++i) {
+    bool found = false;
+    for (size_t j = 0; j < m.positions.size() && !found; ++j)
+      found = length(m.positions[j] - (box.positions[i] * 2.0 + Vec3{1, 2, 3})) < 1e-6 &&
+              length(m.normals[j] - box.normals[i]) < 1e-6 && length(m.uvs[j] - box.uvs[i]) < 1e-6;
+    EXPECT_TRUE(found) << "box vertex " << i;
+  }
+  ASSERT_EQ(m.materials.size(), 1u);
+  EXPECT_EQ(m.materials[0].name, "wood");
+  EXPECT_NEAR(m.materials[0].base_color[0], 0.55, 1e-6);
+  EXPECT_NEAR(m.materials[0].base_color[2], 0.2, 1e-6);
+  EXPECT_EQ(m.materials[0].base_color_texture, "wood.png");
+}
+
+// A COLLADA node matrix (row-major, column vectors) that mirrors x and moves
+// by (5, 0, 0), and a texture that clamps u and mirrors v: the box comes back
+// mirrored, still outward (winding flipped), normals mirrored; the wraps kept.
+TEST(MeshAssimp, ColladaNodeMirrorAndWrap) {
+  const std::string file = assimp_export(source_obj(), "xf.dae", "collada");
+  std::string dae = slurp(file);
+  const std::string id = "<node id=\"box\" name=\"box\" type=\"NODE\">\n        <matrix sid=\"matrix\">1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1";
+  size_t at = dae.find(id);
+  ASSERT_NE(at, std::string::npos) << "assimp's COLLADA layout changed";
+  dae.replace(at, id.size(), "<node id=\"box\" name=\"box\" type=\"NODE\">\n        <matrix sid=\"matrix\">-1 0 0 5 0 1 0 0 0 0 1 0 0 0 0 1");
+  // The wrap as Maya writes it (Assimp reads no sampler2D wrap_s/wrap_t).
+  const std::string tex = "<texture texture=\"glass-diffuse-sampler\" texcoord=\"CHANNEL0\" />";
+  at = dae.find(tex);
+  ASSERT_NE(at, std::string::npos);
+  dae.replace(at, tex.size(),
+              "<texture texture=\"glass-diffuse-sampler\" texcoord=\"CHANNEL0\"><extra><technique profile=\"MAYA\">"
+              "<wrapU>0</wrapU><wrapV>1</wrapV><mirrorV>1</mirrorV></technique></extra></texture>");
+  spit(file, dae);
+
+  const auto want = read_mesh_parts(source_obj().string());
+  const auto got = read_mesh_parts(file);
+  ASSERT_EQ(got.size(), 2u);
+  const Mesh &a = got[0].mesh, &b = want[0].mesh;
+  EXPECT_TRUE(is_closed_manifold(a)) << check_manifold(a).summary();
+  EXPECT_NEAR(signed_volume(a) / signed_volume(b), 1.0, 1e-6);
+  for (size_t i = 0; i < b.positions.size(); ++i) {
+    const Vec3 p{5 - b.positions[i].x, b.positions[i].y, b.positions[i].z}, n{-b.normals[i].x, b.normals[i].y, b.normals[i].z};
+    bool found = false;
+    for (size_t j = 0; j < a.positions.size() && !found; ++j)
+      found = length(a.positions[j] - p) < 1e-6 && length(a.normals[j] - n) < 1e-6;
+    EXPECT_TRUE(found) << "box vertex " << i;
+  }
+  const Material& glass = material_of(got[1].mesh, 0);
+  EXPECT_EQ(glass.base_color_texture, "glass.png");
+  EXPECT_EQ(glass.wrap_u, UvWrap::ClampToEdge);
+  EXPECT_EQ(glass.wrap_v, UvWrap::MirroredRepeat);
+}
+
+// Refusals: one line naming the file, exit 1 (Exit::BadInput).
+TEST(MeshAssimp, Refusals) {
+  // An FBX cut short (Assimp's exporter's ASCII FBX, its second half gone).
+  std::string fbx = slurp(assimp_export(source_obj(), "cut.fbx", "fbxa"));
+  spit(scratch("cut.fbx"), fbx.substr(0, fbx.size() / 2));
+  const std::string cut = read_error(scratch("cut.fbx").string());
+  EXPECT_EQ(cut.rfind("cut.fbx: not a readable fbx file (Assimp: ", 0), 0u) << cut;
+  EXPECT_EQ(cut.find('\n'), std::string::npos);
+  spit(scratch("junk.fbx"), "Kaydara FBX Binary  \x00\x1a\x00 nonsense");
+  EXPECT_EQ(read_error(scratch("junk.fbx").string()).rfind("junk.fbx: not a readable fbx file (Assimp: ", 0), 0u);
+  spit(scratch("empty.dae"), "");
+  EXPECT_EQ(read_error(scratch("empty.dae").string()).rfind("empty.dae: not a readable dae file (Assimp: ", 0), 0u);
+  // A valid COLLADA file whose scene holds no geometry.
+  std::string dae = slurp(assimp_export(source_obj(), "nogeo.dae", "collada"));
+  size_t a = dae.find("<instance_geometry"), b = dae.rfind("</instance_geometry>");
+  ASSERT_TRUE(a != std::string::npos && b != std::string::npos);
+  while ((a = dae.find("<instance_geometry")) != std::string::npos) {
+    size_t e = dae.find("</instance_geometry>", a);
+    dae.erase(a, e + 20 - a);
+  }
+  spit(scratch("nogeo.dae"), dae);
+  const std::string none = read_error(scratch("nogeo.dae").string());
+  EXPECT_TRUE(none == "nogeo.dae: empty mesh: no triangles" ||
+              none.rfind("nogeo.dae: not a readable dae file (Assimp: ", 0) == 0)
+      << none;
+  EXPECT_EQ(read_error(scratch("missing.x").string()), "missing.x: cannot open: No such file or directory");
+}
