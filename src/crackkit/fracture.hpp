@@ -37,6 +37,7 @@
 #include "crackkit/bvh.hpp"
 #include "crackkit/mesh.hpp"
 #include "crackkit/pattern.hpp"
+#include "crackkit/repair.hpp"
 #include "crackkit/vec.hpp"
 
 namespace crackkit {
@@ -305,6 +306,8 @@ struct FractureJob {
   std::optional<std::array<double, 6>> ray;  // origin + direction: the first impact
   std::optional<Vec3> direction;
   FractureOptions options;
+  bool repair = true;                 // repair_mesh on the target first (--no-repair: refuse what needs it)
+  RepairOptions repair_options;
   std::string output, manifest, debug_png;
   bool overwrite = false;
   std::string command_line;           // not written (outputs stay path-free); kept for messages

@@ -15,6 +15,7 @@
 #include "crackkit/fracture.hpp"
 #include "crackkit/mesh.hpp"
 #include "crackkit/pattern.hpp"
+#include "crackkit/repair.hpp"
 #include "crackkit/bvh.hpp"
 #include "crackkit/view_sim.hpp"
 
@@ -82,6 +83,7 @@ std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, uint64
 class CrackSession {
  public:
   // `target` must be a Target object (its parts merged into one mesh).
+  // The target is repaired first, as the fracture tool does (repair_mesh).
   explicit CrackSession(const SceneObject& target);
   // Not copied or moved: the queries refer to the session's own mesh.
   CrackSession(const CrackSession&) = delete;
@@ -109,9 +111,11 @@ class CrackSession {
   };
   Preview preview(const Library& lib, const SurfaceHit& hit, const FractureOptions& opt);
   FractureResult crack(const Preview& p, const FractureOptions& opt) const;
+  const RepairReport& repairs() const { return repairs_; }
 
  private:
   Mesh mesh_;
+  RepairReport repairs_;
   std::unique_ptr<TargetQueries> queries_;  // on mesh_
   std::unique_ptr<FractureTarget> prepared_;  // on mesh_; null when fracture refuses the target
   std::exception_ptr prepare_error_;

@@ -220,6 +220,12 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
   double diag = length(ref.hi - ref.lo);
   if (!(diag < 1e100))
     fail_input(job.target, "the coordinates are too large (extent above 1e100): areas and volumes would overflow");
+  RepairReport repairs;
+  if (job.repair) {
+    target = repair_mesh(target, job.repair_options, repairs);
+    for (const RepairFix& f : repairs.fixes) warn(job.target + ": repaired: " + f.what);
+    if (repairs.changed()) ref = bounds(target);
+  }
 
   std::string tex = job.options.texture;
   if (tex.empty() && !job.library.empty()) tex = target_texture_in_library(target, lib);
@@ -324,7 +330,8 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
   manifest["target"] = Json{{"triangles", target.triangles.size()},
                             {"volume", result.closed_target ? signed_volume(target) : 0.0},
                             {"area", surface_area(target)},
-                            {"closed", result.closed_target}};
+                            {"closed", result.closed_target},
+                            {"repairs", repairs.to_json()}};
 
   std::vector<std::string> header{"crackkit.pieces: " + std::to_string(result.pieces.size()) + " pieces of " +
                                       fs::path(job.target).filename().string(),

@@ -7,6 +7,7 @@
 #include "crackkit/files.hpp"
 #include "crackkit/image.hpp"
 #include "crackkit/json.hpp"
+#include "crackkit/repair.hpp"
 #include "crackkit/rng.hpp"
 #include "crackkit/view_scene.hpp"
 
@@ -316,6 +317,8 @@ CrackSession::CrackSession(const SceneObject& target) {
     for (const auto& p : target.parts) parts.push_back({p.name, p.mesh, Json::object(), {}});
     mesh_ = merge_parts(parts);
   }
+  // As the fracture tool does: the target repaired first (repairs() says how).
+  mesh_ = repair_mesh(mesh_, RepairOptions{}, repairs_);
   queries_ = std::make_unique<TargetQueries>(mesh_);
   // Fracture's per-target data, once: a crack then costs only the cut. A
   // target fracture refuses (non-manifold, inside out) is still shown; the

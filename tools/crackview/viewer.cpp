@@ -305,7 +305,10 @@ void Viewer::select(int i) {
 }
 
 void Viewer::ensure_crack_session() {
-  if (!crack_ && obj_ && obj_->kind == SceneKind::Target) crack_ = std::make_unique<CrackSession>(*obj_);
+  if (!crack_ && obj_ && obj_->kind == SceneKind::Target) {
+    crack_ = std::make_unique<CrackSession>(*obj_);
+    for (const RepairFix& f : crack_->repairs().fixes) tool_.warn(obj_->path + ": repaired: " + f.what);
+  }
 }
 
 void Viewer::set_impact(const SurfaceHit& hit) {

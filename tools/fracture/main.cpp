@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> impacts;
   std::string ray, direction, spin;
   double force = 1;
-  app.add_option("TARGET", job.target, "Mesh to break: OBJ, OFF, PLY, STL, glTF or GLB")->required();
+  app.add_option("TARGET", job.target, "Mesh to break: OBJ, OFF, PLY, STL, glTF or GLB (repaired first: --no-repair)")->required();
   auto* lib = app.add_option("--library", job.library, "crackkit.library JSON: the pattern is chosen per impact");
   auto* pat = app.add_option("--pattern", job.pattern, "crackkit.pattern JSON: use this pattern");
   lib->excludes(pat);
@@ -45,9 +45,18 @@ int main(int argc, char** argv) {
   app.add_option("--manifest", job.manifest, "Also write the crackkit.pieces JSON manifest here");
   app.add_option("--debug-png", job.debug_png, "Also draw the pieces (exploded view) into this PNG");
   app.add_flag("--overwrite", job.overwrite, "Allow the output to replace the input file");
+  bool no_repair = false;
+  app.add_flag("--no-repair", no_repair,
+               "Do not repair the target (weld seams, drop collapsed and repeated triangles, orient faces): refuse "
+               "what needs it");
+  app.add_option("--weld-tolerance", job.repair_options.weld_tolerance,
+                 "Repair: border vertices this close to another (fraction of the bounding box's diagonal) are welded")
+      ->check(CLI::Range(0.0, 0.01))
+      ->capture_default_str();
   (void)fo;
   return tool.run(argc, argv, [&] {
     if (!app.count("--force")) force = 1;
+    job.repair = !no_repair;
     o.force = force;
     if (!spin.empty()) {
       double d = crackkit::parse_number_list(spin, 1, "--spin")[0];
