@@ -58,6 +58,10 @@ struct FractureOptions {
   double min_piece_volume = 0;              // smaller pieces merge into a neighbour
   // Open targets are always split without caps; closed ones get caps unless this is false.
   bool caps = true;
+  // A closed target that self-intersects where the cracks cut it is resolved
+  // first (CGAL's autorefinement: the solid it bounds, overlaps as their
+  // union) and fractured as that solid, with a warning; false: refused.
+  bool resolve_self_intersections = true;
   // How the target is cut: OnePass (the default: one exact pass over the
   // pattern's walls, src/fracture/split.cpp) or Corefine (one CGAL
   // corefinement per volume, the older and slower path, kept as the reference
@@ -219,6 +223,7 @@ struct FractureResult {
   std::vector<Adjacency> adjacency;
   bool closed_target = false;
   bool pattern_missed = false;  // no volume touches the target: one piece, the target unchanged
+  bool resolved_self_intersections = false;  // the target self-intersected: cut as the solid it bounds
   std::vector<std::string> warnings;  // for stderr (e.g. "pattern misses the target")
   FractureStats stats;
 };

@@ -135,6 +135,12 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
 // Whether the target intersects itself (CGAL PMP::does_self_intersect): the
 // diagnosis when split_by_walls cannot find a consistent cut.
 bool self_intersects(const GeoMesh& target);
+// Resolves the target's self-intersections the way CGAL's (experimental)
+// autorefinement does: every intersection made an edge, the patches inside
+// the solid removed, the rest stitched, so `out` bounds the solid the target
+// encloses (overlapping parts: their union). `source`: per triangle of `out`,
+// the target triangle it lies in. False when CGAL cannot fix them all.
+bool resolve_self_intersections(const GeoMesh& target, GeoMesh& out, std::vector<int>& source);
 
 // Naive baseline (bench, cross-check): corefine_and_compute_intersection of the
 // whole target with each volume (keep_inside) or corefine_and_compute_difference

@@ -849,13 +849,79 @@ FractureResult fracture(const FractureTarget& prepared, const Pattern& pattern, 
   return r;
 }
 
+namespace {
+
+// Thrown by fracture_once when the cut fails and the target self-intersects.
+struct SelfIntersecting {};
+
+// The solid a closed, self-intersecting target bounds (resolve_self_intersections),
+// each triangle's corners with the attributes of the target triangle it lies
+// in (its own vertices, so no seam is lost). False when it cannot be resolved.
+bool resolved_solid(const Source& src, Mesh& out) {
+  GeoMesh g;
+  std::vector<int> from;
+  if (!src.closed || !resolve_self_intersections(src.geo, g, from)) return false;
+  const Mesh& m = *src.mesh;
+  out = Mesh{};
+  out.materials = m.materials;
+  for (size_t t = 0; t < g.tris.size(); ++t) {
+    const int s = from[t];
+    if (s < 0 || static_cast<size_t>(s) >= m.triangles.size()) return false;
+    const auto& st = m.triangles[s];
+    std::array<uint32_t, 3> tri{};
+    for (int k = 0; k < 3; ++k) {
+      Vec3 p = g.points[g.tris[t][k]];
+      Vec3 l = barycentric(p, m.positions[st[0]], m.positions[st[1]], m.positions[st[2]]);
+      tri[k] = static_cast<uint32_t>(out.positions.size());
+      out.positions.push_back(p);
+      out.normals.push_back(
+          normalized(src.corner_normal[s][0] * l.x + src.corner_normal[s][1] * l.y + src.corner_normal[s][2] * l.z));
+      if (m.has_uvs()) out.uvs.push_back(m.uvs[st[0]] * l.x + m.uvs[st[1]] * l.y + m.uvs[st[2]] * l.z);
+    }
+    out.triangles.push_back(tri);
+    out.tri_material.push_back(m.tri_material.empty() ? 0 : m.tri_material[s]);
+  }
+  return true;
+}
+
+FractureResult fracture_once(const Source& src, const Pattern& pattern, const Walls& topology, const Placement& pl,
+                             const FractureOptions& opt);
+
+}  // namespace
+
 FractureResult fracture(const FractureTarget& prepared, const FracturePattern& prepared_pattern, const Placement& pl,
                         const FractureOptions& opt) {
+  const std::string refused = "the target self-intersects where the cracks cut it";
+  try {
+    return fracture_once(*prepared.data_, *prepared_pattern.data_->pattern, prepared_pattern.data_->walls, pl, opt);
+  } catch (const SelfIntersecting&) {
+    if (!opt.resolve_self_intersections) fail_input("", refused + " (repair it first, e.g. with PMP::autorefine)");
+  }
+  auto t0 = Clock::now();
+  Mesh solid;
+  if (!resolved_solid(*prepared.data_, solid)) fail_input("", refused + ", and CGAL's autorefinement cannot resolve it");
+  FractureTarget resolved(solid);
+  const double prepare = secs_since(t0);
+  try {
+    FractureResult r =
+        fracture_once(*resolved.data_, *prepared_pattern.data_->pattern, prepared_pattern.data_->walls, pl, opt);
+    r.stats.seconds_prepare += prepare;
+    r.stats.seconds_total += prepare;
+    r.warnings.push_back(refused + ": fractured as the solid it bounds (its self-intersections resolved by CGAL's "
+                                   "autorefinement, overlapping parts joined)");
+    r.resolved_self_intersections = true;
+    return r;
+  } catch (const SelfIntersecting&) {
+    fail_input("", refused + ", and is still cut inconsistently once resolved");
+  }
+}
+
+namespace {
+
+FractureResult fracture_once(const Source& src, const Pattern& pattern, const Walls& topology, const Placement& pl,
+                             const FractureOptions& opt) {
   auto t0 = Clock::now();
   if (!(opt.density > 0)) fail_usage("--density: must be positive");
-  const Pattern& pattern = *prepared_pattern.data_->pattern;
-  const Walls& topology = prepared_pattern.data_->walls;
-  const Source& src = *prepared.data_;
   const Mesh& target = *src.mesh;
   const bool closed = src.closed;
   const Bounds& tb = src.bounds;
@@ -894,8 +960,7 @@ FractureResult fracture(const FractureTarget& prepared, const FracturePattern& p
                                  opt.threads, &tm, &ct);
         } catch (const NotGeneralPosition& e) {
           if (attempt < kMaxNudges) continue;
-          if (self_intersects(src.geo))
-            fail_input("", "the target self-intersects where the cracks cut it (repair it first, e.g. with PMP::autorefine)");
+          if (self_intersects(src.geo)) throw SelfIntersecting{};
           fail_input("", "cannot cut the target: the pattern is still in special position after " +
                              std::to_string(kMaxNudges) + " moves (" + e.what + ")");
         }
@@ -941,6 +1006,8 @@ FractureResult fracture(const FractureTarget& prepared, const FracturePattern& p
   r.stats.seconds_total = secs_since(t0);
   return r;
 }
+
+}  // namespace
 
 FractureResult fracture_again(const FractureResult& previous, const Pattern& pattern, const Placement& pl,
                               const FractureOptions& opt, int impact_index) {

@@ -273,6 +273,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
     if (it == cache.end()) it = cache.emplace(pattern_path, read_pattern(pattern_path)).first;
     const Pattern& pat = it->second;
     FractureOptions opt = job.options;
+    opt.resolve_self_intersections = opt.resolve_self_intersections && job.repair;
     if (!opt.spin_deg) opt.seed = job.options.seed + i;  // each impact its own spin, still seeded
     Placement pl = place_pattern(queries, pat, hit, job.direction, opt, &ref);
     if (i == 0) {
@@ -283,6 +284,9 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
         if (e.code() == Exit::BadInput && e.file().empty()) fail_input(job.target, e.what());
         throw;
       }
+      if (result.resolved_self_intersections)
+        repairs.fixes.push_back({"self_intersections", 1,
+                                 "resolved its self-intersections (CGAL's autorefinement): fractured as the solid it bounds"});
     } else {
       try {
         result = fracture_again(result, pat, pl, opt, static_cast<int>(i));
@@ -327,8 +331,11 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
                              Json{{"file", relative_to(lib_file, holder)}, {"sha256", sha256_hex(lib_bytes)}}}};
   manifest["impacts"] = impacts;
   manifest["output"] = relative_to(job.output, holder);
+  // A target cut as the solid its self-intersections bound has that solid's volume.
+  double target_volume = result.closed_target ? signed_volume(target) : 0.0;
+  if (result.resolved_self_intersections) target_volume = manifest["totals"]["volume"].get<double>();
   manifest["target"] = Json{{"triangles", target.triangles.size()},
-                            {"volume", result.closed_target ? signed_volume(target) : 0.0},
+                            {"volume", target_volume},
                             {"area", surface_area(target)},
                             {"closed", result.closed_target},
                             {"repairs", repairs.to_json()}};

@@ -458,4 +458,34 @@ bool self_intersects(const GeoMesh& target) {
   return PMP::does_self_intersect(m);
 }
 
+bool resolve_self_intersections(const GeoMesh& target, GeoMesh& out, std::vector<int>& source) {
+  SM m;
+  build_mesh(target, nullptr, false, m, "the target");
+  SourceVisitor vis;
+  vis.m1 = &m;
+  bool fixed = PMP::experimental::autorefine_and_remove_self_intersections(m, CGAL::parameters::visitor(vis));
+  if (!fixed || PMP::does_self_intersect(m)) return false;
+  auto fsrc = m.property_map<FD, int>("f:src").first;
+  out = GeoMesh{};
+  source.clear();
+  std::vector<uint32_t> id(m.number_of_vertices() + m.number_of_removed_vertices(), UINT32_MAX);
+  for (FD f : m.faces()) {
+    std::array<uint32_t, 3> tri{};
+    int k = 0;
+    for (VD v : CGAL::vertices_around_face(m.halfedge(f), m)) {
+      if (k == 3) return false;
+      if (id[v] == UINT32_MAX) {
+        const P3& p = m.point(v);
+        id[v] = static_cast<uint32_t>(out.points.size());
+        out.points.push_back({p.x(), p.y(), p.z()});
+      }
+      tri[k++] = id[v];
+    }
+    if (k != 3) return false;
+    out.tris.push_back(tri);
+    source.push_back(fsrc[f]);
+  }
+  return true;
+}
+
 }  // namespace crackkit::fracture_detail

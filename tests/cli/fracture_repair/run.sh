@@ -2,7 +2,7 @@
 # jittered (1e-7), two triangles repeated, is repaired (each fix a warning and
 # a manifest entry) and breaks into closed pieces that conserve its volume;
 # with --no-repair it is refused as before. A clean mesh gives the same bytes
-# with repair on or off.
+# with repair on or off. Two overlapping cubes are cut as their union.
 D=$SRC/tests/cli/fracture_data
 cp "$D/grid3.json" "$D/grid3.obj" "$D/slab.obj" .
 python3 - <<'PY'
@@ -49,3 +49,26 @@ mkdir on off
 cmp -s on/p.glb off/p.glb && cmp -s on/p.json off/p.json && echo "clean mesh: same bytes with repair on and off" ||
   echo "clean mesh: outputs differ"
 python3 -c "import json; print('clean mesh repairs', json.load(open('on/p.json'))['target']['repairs'])"
+# Two unit cubes overlapping by an eighth: a self-intersecting target, cut as
+# the solid it bounds (their union, volume 2 - 1/8) into closed pieces.
+python3 - <<'PY'
+V = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)]
+F = [(0, 2, 1), (0, 3, 2), (4, 5, 6), (4, 6, 7), (0, 1, 5), (0, 5, 4), (1, 2, 6), (1, 6, 5), (2, 3, 7), (2, 7, 6), (3, 0, 4), (3, 4, 7)]
+V += [(x + 0.5, y + 0.5, z + 0.5) for x, y, z in V]
+F += [(a + 8, b + 8, c + 8) for a, b, c in F]
+with open("overlap.obj", "w") as f:
+    for p in V: f.write("v %g %g %g\n" % p)
+    for t in F: f.write("f %d %d %d\n" % tuple(i + 1 for i in t))
+PY
+fracture overlap.obj --pattern grid3.json --impact 0.75,0.75,1.5 --spin 10 -o overlap.glb --manifest overlap.json
+echo "self-intersecting: exit $?"
+python3 - <<'PY'
+import json
+j = json.load(open("overlap.json"))
+t, p = j["target"], j["pieces"]
+print("repairs", [r["kind"] for r in t["repairs"]], "pieces > 4", len(p) > 4, "all closed", all(x["closed"] for x in p),
+      "volume = union", abs(sum(x["volume"] for x in p) - 1.875) < 1e-9, abs(t["volume"] - 1.875) < 1e-9)
+PY
+node "$SRC/tests/gltf/validate.js" overlap.glb
+fracture overlap.obj --no-repair --pattern grid3.json --impact 0.75,0.75,1.5 -o refused.glb -q
+echo "self-intersecting, --no-repair: exit $?"
