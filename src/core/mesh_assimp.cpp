@@ -5,6 +5,7 @@
 // parts with world transforms applied; here they become crackkit meshes.
 #include <dlfcn.h>
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -83,6 +84,13 @@ std::vector<NamedMesh> read_assimp(const std::string& path, const std::string& b
       m.name = a.name;
       for (int c = 0; c < 4; ++c) m.base_color[c] = a.base_color[c];
       m.base_color_texture = a.texture;
+      // A texture path is relative to the file's folder; "*N" names an image
+      // the file embeds, which is not kept (the material keeps its colour).
+      if (!m.base_color_texture.empty() && m.base_color_texture[0] == '*') m.base_color_texture.clear();
+      if (!m.base_color_texture.empty()) {
+        const std::filesystem::path dir = path == "-" ? std::filesystem::path(".") : std::filesystem::path(path).parent_path();
+        m.base_color_texture_file = (dir / m.base_color_texture).lexically_normal().string();
+      }
       m.wrap_u = wrap_of(a.wrap_u);
       m.wrap_v = wrap_of(a.wrap_v);
     }

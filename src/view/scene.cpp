@@ -50,9 +50,8 @@ namespace {
 std::string stem(const std::string& path) { return fs::path(path).filename().string(); }
 
 bool is_mesh_extension(const std::string& ext) {
-  for (const char* e : {"obj", "off", "ply", "stl", "gltf", "glb"})
-    if (ext == e) return true;
-  return false;
+  const auto& known = mesh_read_formats();  // the core readers' and the Assimp module's
+  return std::find(known.begin(), known.end(), ext) != known.end();
 }
 
 std::optional<Vec3> vec3_of(const Json& j) {
