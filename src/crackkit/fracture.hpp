@@ -62,6 +62,9 @@ struct FractureOptions {
   // first (CGAL's autorefinement: the solid it bounds, overlaps as their
   // union) and fractured as that solid, with a warning; false: refused.
   bool resolve_self_intersections = true;
+  // fracture(const Mesh&, ...): the target's components that are not
+  // oriented 2-manifolds are kept whole, the rest cut (FractureTarget).
+  bool keep_broken_components = true;
   // How the target is cut: OnePass (the default: one exact pass over the
   // pattern's walls, src/fracture/split.cpp) or Corefine (one CGAL
   // corefinement per volume, the older and slower path, kept as the reference
@@ -238,8 +241,11 @@ class FracturePattern;
 // unchanged; copies share the data.
 class FractureTarget {
  public:
-  explicit FractureTarget(const Mesh& mesh);
-  FractureTarget(Mesh&&) = delete;  // it would refer to a temporary
+  // keep_broken_components: a target whose edge-connected components are
+  // not all oriented 2-manifolds is cut in the ones that are, the others kept
+  // whole (one uncut piece, a warning); false (or none valid): refused.
+  explicit FractureTarget(const Mesh& mesh, bool keep_broken_components = false);
+  FractureTarget(Mesh&&, bool = false) = delete;  // it would refer to a temporary
   const Mesh& mesh() const;
   bool closed() const;
   struct Data;

@@ -133,31 +133,116 @@ Vec2 corner_uv(const Mesh& m, uint32_t t, int k, const Placement& pl) {
 
 // What fracture() needs of a target whatever the pattern and placement.
 struct FractureTarget::Data {
-  const Mesh* mesh = nullptr;
+  const Mesh* mesh = nullptr;                   // the target, or `valid` when parts were set aside
   GeoMesh geo;                                  // welded by position
   std::vector<std::array<Vec3, 3>> corner_normal;
   bool closed = false;
   Bounds bounds;
+  Mesh valid;             // the components that are oriented 2-manifolds (only when some are not)
+  Mesh whole;             // the others, kept whole (uncut)
+  size_t whole_components = 0, whole_bad_edges = 0;
 };
 
-FractureTarget::FractureTarget(const Mesh& mesh) {
+namespace {
+
+// The triangles `keep` marks, with only the vertices they use.
+Mesh subset(const Mesh& m, const std::vector<char>& keep) {
+  Mesh out;
+  out.materials = m.materials;
+  std::vector<uint32_t> id(m.positions.size(), UINT32_MAX);
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    if (!keep[t]) continue;
+    std::array<uint32_t, 3> tri{};
+    for (int k = 0; k < 3; ++k) {
+      uint32_t v = m.triangles[t][k];
+      if (id[v] == UINT32_MAX) {
+        id[v] = static_cast<uint32_t>(out.positions.size());
+        out.positions.push_back(m.positions[v]);
+        if (m.has_normals()) out.normals.push_back(m.normals[v]);
+        if (m.has_uvs()) out.uvs.push_back(m.uvs[v]);
+      }
+      tri[k] = id[v];
+    }
+    out.triangles.push_back(tri);
+    if (!m.tri_material.empty()) out.tri_material.push_back(m.tri_material[t]);
+  }
+  return out;
+}
+
+}  // namespace
+
+namespace {
+
+// FractureTarget's data (the constructor's work; also for a resolved solid).
+std::shared_ptr<const FractureTarget::Data> prepare_target(const Mesh& mesh, bool keep_broken_components) {
   if (mesh.triangles.empty()) fail_input("", "the target has no triangles");
-  auto d = std::make_shared<Data>();
+  auto d = std::make_shared<FractureTarget::Data>();
   d->mesh = &mesh;
   d->geo = weld(mesh);
   size_t bad = 0;
   Topo topo = topology(d->geo, &bad);
-  if (topo == Topo::NonManifold)
-    fail_input("", "the target is not an oriented 2-manifold (" + std::to_string(bad) +
-                       " non-manifold, doubly used or degenerate edges/triangles); repair it (e.g. meshfix, "
-                       "CGAL PMP::repair_polygon_soup) first");
+  const std::string not_manifold = " non-manifold, doubly used or degenerate edges/triangles); repair it (e.g. meshfix, "
+                                   "CGAL PMP::repair_polygon_soup) first";
+  if (topo == Topo::NonManifold && keep_broken_components) {
+    // Per edge-connected component (through any shared edge): the valid ones
+    // are the target, the others are kept whole.
+    const size_t nt = d->geo.tris.size();
+    std::vector<std::pair<uint64_t, uint32_t>> edges;
+    for (uint32_t t = 0; t < nt; ++t)
+      for (int k = 0; k < 3; ++k) {
+        uint32_t a = d->geo.tris[t][k], b = d->geo.tris[t][(k + 1) % 3];
+        edges.emplace_back((static_cast<uint64_t>(std::min(a, b)) << 32) | std::max(a, b), t);
+      }
+    std::sort(edges.begin(), edges.end());
+    std::vector<uint32_t> parent(nt);
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](uint32_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (size_t i = 1; i < edges.size(); ++i)
+      if (edges[i].first == edges[i - 1].first) {
+        uint32_t x = find(edges[i].second), y = find(edges[i - 1].second);
+        if (x != y) parent[std::max(x, y)] = std::min(x, y);
+      }
+    std::vector<std::vector<uint32_t>> comps(nt);
+    for (uint32_t t = 0; t < nt; ++t) comps[find(t)].push_back(t);
+    std::vector<char> valid(nt, 0);
+    for (const auto& c : comps) {
+      if (c.empty()) continue;
+      GeoMesh g;
+      g.points = d->geo.points;
+      for (uint32_t t : c) g.tris.push_back(d->geo.tris[t]);
+      size_t b = 0;
+      if (topology(g, &b) != Topo::NonManifold) {
+        for (uint32_t t : c) valid[t] = 1;
+      } else {
+        ++d->whole_components;
+        d->whole_bad_edges += b;
+      }
+    }
+    if (std::count(valid.begin(), valid.end(), 1) > 0) {
+      d->valid = subset(mesh, valid);
+      for (char& v : valid) v = !v;
+      d->whole = subset(mesh, valid);
+      d->mesh = &d->valid;
+      d->geo = weld(d->valid);
+      topo = topology(d->geo, &bad);
+    }
+  }
+  if (topo == Topo::NonManifold) fail_input("", "the target is not an oriented 2-manifold (" + std::to_string(bad) + not_manifold);
   d->closed = topo == Topo::Closed;
   if (d->closed && geo_volume(d->geo) < 0)
     fail_input("", "the target is closed but inside out (negative volume): flip its triangles first");
-  d->corner_normal = corner_normals(mesh, d->geo);
+  d->corner_normal = corner_normals(*d->mesh, d->geo);
   d->bounds = bounds_of(d->geo.points);
-  data_ = std::move(d);
+  return d;
 }
+
+}  // namespace
+
+FractureTarget::FractureTarget(const Mesh& mesh, bool keep_broken_components)
+    : data_(prepare_target(mesh, keep_broken_components)) {}
 
 const Mesh& FractureTarget::mesh() const { return *data_->mesh; }
 bool FractureTarget::closed() const { return data_->closed; }
@@ -814,7 +899,7 @@ constexpr int kMaxNudges = 8;
 
 FractureResult fracture(const Mesh& target, const Pattern& pattern, const Placement& pl, const FractureOptions& opt) {
   auto t0 = Clock::now();
-  FractureTarget prepared(target);
+  FractureTarget prepared(target, opt.keep_broken_components);
   double prepare = secs_since(t0);
   FractureResult r = fracture(prepared, pattern, pl, opt);
   r.stats.seconds_prepare = prepare;
@@ -889,22 +974,64 @@ FractureResult fracture_once(const Source& src, const Pattern& pattern, const Wa
 
 }  // namespace
 
-FractureResult fracture(const FractureTarget& prepared, const FracturePattern& prepared_pattern, const Placement& pl,
-                        const FractureOptions& opt) {
+namespace {
+
+// The target's components that are not oriented 2-manifolds, as one uncut,
+// motionless piece after the others (normals and UVs as Piece promises).
+void add_whole(const Source& src, const FractureOptions& opt, FractureResult& r) {
+  if (src.whole.triangles.empty()) return;
+  Piece p;
+  p.id = static_cast<int>(r.pieces.size());
+  p.mesh = src.whole;
+  if (!p.mesh.has_normals() || !p.mesh.has_uvs()) {  // per corner: flat normals, zero UVs where missing
+    Mesh m;
+    m.materials = p.mesh.materials;
+    m.tri_material = p.mesh.tri_material;
+    for (const auto& t : p.mesh.triangles) {
+      Vec3 n = normalized(tri_normal_raw(p.mesh.positions[t[0]], p.mesh.positions[t[1]], p.mesh.positions[t[2]]));
+      std::array<uint32_t, 3> o{};
+      for (int k = 0; k < 3; ++k) {
+        o[k] = static_cast<uint32_t>(m.positions.size());
+        m.positions.push_back(p.mesh.positions[t[k]]);
+        m.normals.push_back(p.mesh.has_normals() ? p.mesh.normals[t[k]] : n);
+        m.uvs.push_back(p.mesh.has_uvs() ? p.mesh.uvs[t[k]] : Vec2{0, 0});
+      }
+      m.triangles.push_back(o);
+    }
+    p.mesh = std::move(m);
+  }
+  if (p.mesh.materials.empty()) p.mesh.materials.push_back(Material{});
+  p.area = surface_area(p.mesh);
+  Bounds b = bounds(p.mesh);
+  p.centroid = (b.lo + b.hi) * 0.5;
+  p.mass = opt.density * p.area;
+  p.closed = false;
+  r.pieces.push_back(std::move(p));
+  r.stats.output_triangles += src.whole.triangles.size();
+  r.warnings.push_back(std::to_string(src.whole_components) + " component" + (src.whole_components == 1 ? "" : "s") +
+                       " of the target " + (src.whole_components == 1 ? "is" : "are") +
+                       " not an oriented 2-manifold (" + std::to_string(src.whole_bad_edges) +
+                       " non-manifold, doubly used or degenerate edges/triangles): kept whole, uncut, as piece " +
+                       std::to_string(r.pieces.size() - 1));
+}
+
+// fracture_once, and on a self-intersecting target (opt permitting) again on
+// the solid it bounds.
+FractureResult fracture_resolving(const Source& src, const Pattern& pattern, const Walls& walls, const Placement& pl,
+                                  const FractureOptions& opt) {
   const std::string refused = "the target self-intersects where the cracks cut it";
   try {
-    return fracture_once(*prepared.data_, *prepared_pattern.data_->pattern, prepared_pattern.data_->walls, pl, opt);
+    return fracture_once(src, pattern, walls, pl, opt);
   } catch (const SelfIntersecting&) {
     if (!opt.resolve_self_intersections) fail_input("", refused + " (repair it first, e.g. with PMP::autorefine)");
   }
   auto t0 = Clock::now();
   Mesh solid;
-  if (!resolved_solid(*prepared.data_, solid)) fail_input("", refused + ", and CGAL's autorefinement cannot resolve it");
-  FractureTarget resolved(solid);
+  if (!resolved_solid(src, solid)) fail_input("", refused + ", and CGAL's autorefinement cannot resolve it");
+  std::shared_ptr<const Source> resolved = prepare_target(solid, false);
   const double prepare = secs_since(t0);
   try {
-    FractureResult r =
-        fracture_once(*resolved.data_, *prepared_pattern.data_->pattern, prepared_pattern.data_->walls, pl, opt);
+    FractureResult r = fracture_once(*resolved, pattern, walls, pl, opt);
     r.stats.seconds_prepare += prepare;
     r.stats.seconds_total += prepare;
     r.warnings.push_back(refused + ": fractured as the solid it bounds (its self-intersections resolved by CGAL's "
@@ -914,6 +1041,16 @@ FractureResult fracture(const FractureTarget& prepared, const FracturePattern& p
   } catch (const SelfIntersecting&) {
     fail_input("", refused + ", and is still cut inconsistently once resolved");
   }
+}
+
+}  // namespace
+
+FractureResult fracture(const FractureTarget& prepared, const FracturePattern& prepared_pattern, const Placement& pl,
+                        const FractureOptions& opt) {
+  const Source& src = *prepared.data_;
+  FractureResult r = fracture_resolving(src, *prepared_pattern.data_->pattern, prepared_pattern.data_->walls, pl, opt);
+  add_whole(src, opt, r);
+  return r;
 }
 
 namespace {
@@ -1024,7 +1161,8 @@ FractureResult fracture_again(const FractureResult& previous, const Pattern& pat
   for (const Piece& p : previous.pieces) {
     FractureResult sub;
     bool cut = false;
-    if (overlap(bounds_of(p.mesh.positions), pb)) {
+    // A part kept whole (not an oriented 2-manifold) stays whole.
+    if (p.closed && overlap(bounds_of(p.mesh.positions), pb)) {
       sub = fracture(p.mesh, pattern, pl, opt);
       cut = !sub.pattern_missed;
     }

@@ -274,6 +274,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
     const Pattern& pat = it->second;
     FractureOptions opt = job.options;
     opt.resolve_self_intersections = opt.resolve_self_intersections && job.repair;
+    opt.keep_broken_components = opt.keep_broken_components && job.repair;
     if (!opt.spin_deg) opt.seed = job.options.seed + i;  // each impact its own spin, still seeded
     Placement pl = place_pattern(queries, pat, hit, job.direction, opt, &ref);
     if (i == 0) {

@@ -323,7 +323,7 @@ CrackSession::CrackSession(const SceneObject& target) {
   // target fracture refuses (non-manifold, inside out) is still shown; the
   // error comes with the first crack.
   try {
-    prepared_ = std::make_unique<FractureTarget>(mesh_);
+    prepared_ = std::make_unique<FractureTarget>(mesh_, true);
   } catch (const Error&) {
     prepare_error_ = std::current_exception();
   }

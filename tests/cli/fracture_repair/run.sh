@@ -2,7 +2,8 @@
 # jittered (1e-7), two triangles repeated, is repaired (each fix a warning and
 # a manifest entry) and breaks into closed pieces that conserve its volume;
 # with --no-repair it is refused as before. A clean mesh gives the same bytes
-# with repair on or off. Two overlapping cubes are cut as their union.
+# with repair on or off. Two overlapping cubes are cut as their union; a
+# component that is no 2-manifold is kept whole beside the cut ones.
 D=$SRC/tests/cli/fracture_data
 cp "$D/grid3.json" "$D/grid3.obj" "$D/slab.obj" .
 python3 - <<'PY'
@@ -72,3 +73,27 @@ PY
 node "$SRC/tests/gltf/validate.js" overlap.glb
 fracture overlap.obj --no-repair --pattern grid3.json --impact 0.75,0.75,1.5 -o refused.glb -q
 echo "self-intersecting, --no-repair: exit $?"
+# A box and, beside it, a fin of three triangles on one edge (no 2-manifold):
+# the box is cut, the fin kept whole as the last piece, with a warning.
+python3 - <<'PY'
+V = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)]
+F = [(0, 2, 1), (0, 3, 2), (4, 5, 6), (4, 6, 7), (0, 1, 5), (0, 5, 4), (1, 2, 6), (1, 6, 5), (2, 3, 7), (2, 7, 6), (3, 0, 4), (3, 4, 7)]
+o = len(V)
+V += [(5, 0, 0), (5, 1, 0), (6, 0, 0), (5, 0, 1), (4, 0, 0)]
+F += [(o, o + 1, o + 2), (o, o + 1, o + 3), (o, o + 1, o + 4)]
+with open("fin.obj", "w") as f:
+    for p in V: f.write("v %g %g %g\n" % p)
+    for t in F: f.write("f %d %d %d\n" % tuple(i + 1 for i in t))
+PY
+fracture fin.obj --pattern grid3.json --impact 0.5,0.5,1 --spin 10 -o fin.glb --manifest fin.json
+echo "broken component: exit $?"
+python3 - <<'PY'
+import json
+j = json.load(open("fin.json"))
+p = j["pieces"]
+print("pieces > 2", len(p) > 2, "cut pieces closed", all(x["closed"] for x in p[:-1]), "last kept whole (not closed)",
+      not p[-1]["closed"], "box volume conserved", abs(sum(x["volume"] for x in p[:-1]) - 1) < 1e-9)
+PY
+node "$SRC/tests/gltf/validate.js" fin.glb
+fracture fin.obj --no-repair --pattern grid3.json --impact 0.5,0.5,1 -o refused.glb -q
+echo "broken component, --no-repair: exit $?"
