@@ -63,7 +63,7 @@ void weld_by_position(const std::vector<Vec3>& positions, std::vector<uint32_t>&
   for (size_t i = 0; i < positions.size(); ++i) remap[i] = index.id(positions[i], unique);
 }
 
-EdgeUse edge_use(size_t vertex_count, const std::vector<std::array<uint32_t, 3>>& triangles) {
+EdgeUse edge_use(size_t vertex_count, const std::vector<std::array<uint32_t, 3>>& triangles, bool duplicates) {
   EdgeUse r;
   // Directed edges a -> b bucketed by a (counting sort), with their triangle.
   std::vector<uint32_t> start(vertex_count + 1, 0);
@@ -95,6 +95,7 @@ EdgeUse edge_use(size_t vertex_count, const std::vector<std::array<uint32_t, 3>>
       if (n > 2) ++r.overused_edges;
       if (f > 1 || back > 1) ++r.misoriented_edges;
     }
+  if (!duplicates) return r;
   // The same corner set twice: sorted corner triples, bucketed by the smallest.
   std::vector<uint32_t> tstart(vertex_count + 1, 0);
   std::vector<std::array<uint32_t, 3>> sorted(triangles.size());

@@ -54,16 +54,56 @@ Json RepairReport::to_json() const {
   return a;
 }
 
-Mesh repair_mesh(const Mesh& in, const RepairOptions& opt, RepairReport& report) {
+namespace {
+
+// Whether a welded mesh needs nothing: a closed, consistently oriented
+// 2-manifold without collapsed or repeated triangles, in one piece, facing
+// outward. Linear time (edge_use), the common case's only cost.
+bool clean_solid(const std::vector<Vec3>& gpos, const std::vector<Tri>& tris) {
+  // Duplicates need no pass: a repeated triangle repeats its directed edges,
+  // and a pair facing each other is a component of its own.
+  EdgeUse e = edge_use(gpos.size(), tris, false);
+  if (e.collapsed || e.extra_directed || e.overused_edges || e.duplicate_triangles || e.boundary_edges) return false;
+  std::vector<uint32_t> parent(gpos.size());
+  for (uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
+  auto find = [&](uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const Tri& t : tris)
+    for (int k = 1; k < 3; ++k) {
+      uint32_t a = find(t[0]), b = find(t[k]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  const uint32_t root = find(tris[0][0]);
+  double v = 0;
+  const Vec3 o = gpos[tris[0][0]];
+  for (const Tri& t : tris) {
+    if (find(t[0]) != root) return false;  // several components: nesting decides their sides
+    v += dot(gpos[t[0]] - o, cross(gpos[t[1]] - o, gpos[t[2]] - o));
+  }
+  return v > 0;
+}
+
+}  // namespace
+
+void repair_mesh(Mesh& mesh, const RepairOptions& opt, RepairReport& report) {
   report.fixes.clear();
+  if (mesh.triangles.empty()) return;
+  std::vector<uint32_t> gid;
+  std::vector<Vec3> gpos;
+  weld_by_position(mesh.positions, gid, gpos);
+  {
+    std::vector<Tri> tris(mesh.triangles.size());
+    for (size_t t = 0; t < tris.size(); ++t)
+      tris[t] = {gid[mesh.triangles[t][0]], gid[mesh.triangles[t][1]], gid[mesh.triangles[t][2]]};
+    if (clean_solid(gpos, tris)) return;
+  }
   auto fix = [&](const char* kind, size_t count, std::string what) {
     if (count > 0) report.fixes.push_back({kind, count, std::move(what)});
   };
-  Mesh m = in;
+  Mesh m = mesh;
   const size_t nt = m.triangles.size();
-  std::vector<uint32_t> gid;
-  std::vector<Vec3> gpos;
-  weld_by_position(m.positions, gid, gpos);
   auto geo = [&](size_t t) { return Tri{gid[m.triangles[t][0]], gid[m.triangles[t][1]], gid[m.triangles[t][2]]}; };
 
   // 1. Seams: border vertices within the tolerance of an earlier one.
@@ -343,7 +383,7 @@ Mesh repair_mesh(const Mesh& in, const RepairOptions& opt, RepairReport& report)
   fix("cavity", cavities,
       "turned " + count_of(cavities, "closed component", "closed components") + " inside another inward (a cavity)");
 
-  if (!report.changed()) return m;  // nothing found: the input as it was
+  if (!report.changed()) return;  // nothing found: the input as it was
 
   // Apply: flips (a corner whose normal disagrees with the new winding gets
   // its own vertex, normal negated) and drops; unused vertices go.
@@ -387,7 +427,7 @@ Mesh repair_mesh(const Mesh& in, const RepairOptions& opt, RepairReport& report)
     }
   out.triangles = std::move(tris);
   out.tri_material = std::move(mats);
-  return out;
+  mesh = std::move(out);
 }
 
 }  // namespace crackkit

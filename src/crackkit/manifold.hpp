@@ -22,7 +22,9 @@ struct EdgeUse {
   size_t duplicate_triangles = 0; // the same three vertices twice
 };
 // Linear time: directed edges bucketed by their first vertex.
-EdgeUse edge_use(size_t vertex_count, const std::vector<std::array<uint32_t, 3>>& triangles);
+// `duplicates` false: duplicate_triangles is not counted (left 0), which
+// saves a pass where only the edges matter.
+EdgeUse edge_use(size_t vertex_count, const std::vector<std::array<uint32_t, 3>>& triangles, bool duplicates = true);
 
 struct PositionTopology {
   size_t vertices = 0;            // distinct positions

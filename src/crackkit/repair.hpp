@@ -46,6 +46,8 @@ struct RepairReport {
 //     and ray parity against the others.
 // A flipped triangle keeps its corner normals where they agree with its new
 // winding and gets its own corners, normals negated, where they do not.
-Mesh repair_mesh(const Mesh& mesh, const RepairOptions& options, RepairReport& report);
+// In place; `mesh` is not touched when nothing needs fixing (a closed,
+// outward, consistent one-piece solid is recognised in linear time).
+void repair_mesh(Mesh& mesh, const RepairOptions& options, RepairReport& report);
 
 }  // namespace crackkit

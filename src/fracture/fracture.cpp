@@ -59,7 +59,7 @@ enum class Topo { Closed, Open, NonManifold };
 Topo topology(const GeoMesh& g, size_t* bad_edges = nullptr) {
   size_t n = 0;
   for (const auto& t : g.tris) n = std::max({n, size_t{t[0]} + 1, size_t{t[1]} + 1, size_t{t[2]} + 1});
-  EdgeUse e = edge_use(n, g.tris);
+  EdgeUse e = edge_use(n, g.tris, false);  // repeated triangles show as doubly used edges
   size_t bad = e.extra_directed + e.collapsed;
   if (bad_edges) *bad_edges = bad;
   if (bad) return Topo::NonManifold;

@@ -222,7 +222,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
     fail_input(job.target, "the coordinates are too large (extent above 1e100): areas and volumes would overflow");
   RepairReport repairs;
   if (job.repair) {
-    target = repair_mesh(target, job.repair_options, repairs);
+    repair_mesh(target, job.repair_options, repairs);
     for (const RepairFix& f : repairs.fixes) warn(job.target + ": repaired: " + f.what);
     if (repairs.changed()) ref = bounds(target);
   }

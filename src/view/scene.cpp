@@ -317,7 +317,7 @@ CrackSession::CrackSession(const SceneObject& target) {
     mesh_ = merge_parts(parts);
   }
   // As the fracture tool does: the target repaired first (repairs() says how).
-  mesh_ = repair_mesh(mesh_, RepairOptions{}, repairs_);
+  repair_mesh(mesh_, RepairOptions{}, repairs_);
   queries_ = std::make_unique<TargetQueries>(mesh_);
   // Fracture's per-target data, once: a crack then costs only the cut. A
   // target fracture refuses (non-manifold, inside out) is still shown; the

@@ -58,6 +58,12 @@ Mesh append(Mesh a, const Mesh& b) {
   return a;
 }
 
+// repair_mesh on a copy.
+Mesh repaired(Mesh m, const RepairOptions& options, RepairReport& report) {
+  repair_mesh(m, options, report);
+  return m;
+}
+
 void flip(Mesh& m, size_t t) { std::swap(m.triangles[t][1], m.triangles[t][2]); }
 
 std::vector<std::string> kinds(const RepairReport& r) {
@@ -72,7 +78,7 @@ void repaired_and_broken(const std::string& what, const Mesh& m, const std::vect
                          double solid_volume) {
   SCOPED_TRACE(what);
   RepairReport report;
-  Mesh r = repair_mesh(m, RepairOptions{}, report);
+  Mesh r = repaired(m, RepairOptions{}, report);
   EXPECT_EQ(kinds(report), expected_fixes);
   const double vr = checks::volume_of(r);  // the solid as repaired (a jittered box is not quite 8)
   EXPECT_NEAR(vr, solid_volume, 1e-6 * solid_volume);
@@ -101,7 +107,7 @@ TEST(Repair, CleanMeshIsLeftAsItIs) {
   for (const char* name : {"box", "plate", "cup", "open_bowl"}) {
     Mesh m = read_mesh(fixtures::bundled_mesh(name));
     RepairReport report;
-    Mesh r = repair_mesh(m, RepairOptions{}, report);
+    Mesh r = repaired(m, RepairOptions{}, report);
     EXPECT_FALSE(report.changed()) << name << ": " << (report.changed() ? report.fixes[0].what : "");
     EXPECT_EQ(r.positions, m.positions) << name;
     EXPECT_EQ(r.triangles, m.triangles) << name;
@@ -113,20 +119,20 @@ TEST(Repair, UnweldedJitteredSeamsAreWelded) {
   // Corners 1e-7 apart across faces (2e-6 of a 2 x 2 x 2 box's diagonal is 7e-6).
   Mesh m = faces_box({-1, -1, -1}, {1, 1, 1}, 4, 1e-7);
   RepairReport report;
-  repair_mesh(m, RepairOptions{}, report);
+  repaired(m, RepairOptions{}, report);
   ASSERT_EQ(kinds(report), std::vector<std::string>{"weld_near"});
   EXPECT_EQ(report.fixes[0].count, 8u * 2 + 12u * 3) << "each corner: two of three; each edge: 3 points of 2";
   repaired_and_broken("seams", m, {"weld_near"}, 8);
   // Without the tolerance weld the seams stay open: nothing is closed.
   RepairReport exact;
-  Mesh e = repair_mesh(m, RepairOptions{0.0}, exact);
+  Mesh e = repaired(m, RepairOptions{0.0}, exact);
   EXPECT_FALSE(checks::closed_2manifold(e));
 }
 
 TEST(Repair, InsideOutFlippedAndRepeatedTriangles) {
   Mesh cube = faces_box({-1, -1, -1}, {1, 1, 1}, 3);
   RepairReport welded;
-  Mesh base = repair_mesh(cube, RepairOptions{}, welded);  // the faces meet exactly: nothing to fix
+  Mesh base = repaired(cube, RepairOptions{}, welded);  // the faces meet exactly: nothing to fix
   EXPECT_FALSE(welded.changed());
   // Inside out: every triangle flipped.
   Mesh inside_out = base;
@@ -145,7 +151,7 @@ TEST(Repair, InsideOutFlippedAndRepeatedTriangles) {
 TEST(Repair, NestedShellBecomesACavity) {
   Mesh outer = faces_box({-1, -1, -1}, {1, 1, 1}, 3), inner = faces_box({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, 2);
   RepairReport w1, w2;
-  Mesh m = append(repair_mesh(outer, RepairOptions{}, w1), repair_mesh(inner, RepairOptions{}, w2));
+  Mesh m = append(repaired(outer, RepairOptions{}, w1), repaired(inner, RepairOptions{}, w2));
   repaired_and_broken("nested", m, {"cavity"}, 8 - 1);
 }
 
@@ -155,7 +161,7 @@ TEST(Repair, AssemblySharingAFaceBecomesOneSolid) {
   Mesh a = faces_box({-1, -0.5, -0.5}, {0, 0.5, 0.5}, 2), b = faces_box({0, -0.5, -0.5}, {1, 0.5, 0.5}, 2);
   Mesh m = append(a, b);
   RepairReport report;
-  repair_mesh(m, RepairOptions{}, report);
+  repaired(m, RepairOptions{}, report);
   std::vector<std::string> k = kinds(report);
   EXPECT_TRUE(std::find(k.begin(), k.end(), "double_sided") != k.end());
   repaired_and_broken("assembly", m, kinds(report), 2);
