@@ -26,45 +26,32 @@ crackkit_component(core nlohmann_json::nlohmann_json CLI11::CLI11
 target_compile_definitions(crackkit_core PUBLIC _USE_MATH_DEFINES)
 target_compile_definitions(crackkit_core PRIVATE
   CRACKKIT_MODULE_DIR_INSTALLED="${CMAKE_INSTALL_PREFIX}/lib/crackkit")
-# The OpenImageIO module: build/lib/crackkit/ beside build/bin/ (and
-# PREFIX/lib/crackkit/ when installed), found relative to the tool.
-if(CRACKKIT_SANITIZE)
-  # LeakSanitizer (GCC 12) crashes at exit walking the dynamic TLS of a library
-  # dlopen'ed after start ("Tracer caught signal 11"), as OpenImageIO's is when
-  # the module is loaded late: sanitized builds link the module, so it and
-  # OpenImageIO load at start as they did before; dlopen() then finds it loaded.
-  add_library(crackkit_oiio SHARED imageio/oiio_module.cpp)
-  target_link_libraries(crackkit_core PUBLIC crackkit_oiio)
-  target_compile_definitions(crackkit_core PRIVATE CRACKKIT_OIIO_LINKED)
-else()
-  add_library(crackkit_oiio MODULE imageio/oiio_module.cpp)
-endif()
-target_include_directories(crackkit_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(crackkit_oiio PRIVATE OpenImageIO::OpenImageIO)
-set_target_properties(crackkit_oiio PROPERTIES PREFIX "lib" OUTPUT_NAME crackkit_oiio
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/crackkit)
-install(TARGETS crackkit_oiio LIBRARY DESTINATION lib/crackkit)
-# Every tool that reads images needs the module built beside it.
-if(NOT CRACKKIT_SANITIZE)
-  add_dependencies(crackkit_core crackkit_oiio)
-endif()
-# The Assimp module (FBX, COLLADA, .x, 3DS meshes), built and found as the
-# OpenImageIO one; sanitized builds link it for the same LeakSanitizer reason.
-if(CRACKKIT_SANITIZE)
-  add_library(crackkit_assimp SHARED assimp/assimp_module.cpp)
-  target_link_libraries(crackkit_core PUBLIC crackkit_assimp)
-  target_compile_definitions(crackkit_core PRIVATE CRACKKIT_ASSIMP_LINKED)
-else()
-  add_library(crackkit_assimp MODULE assimp/assimp_module.cpp)
-endif()
-target_include_directories(crackkit_assimp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(crackkit_assimp PRIVATE assimp::assimp)
-set_target_properties(crackkit_assimp PROPERTIES PREFIX "lib" OUTPUT_NAME crackkit_assimp
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/crackkit)
-install(TARGETS crackkit_assimp LIBRARY DESTINATION lib/crackkit)
-if(NOT CRACKKIT_SANITIZE)
-  add_dependencies(crackkit_core crackkit_assimp)
-endif()
+# A library core loads with dlopen() when a file needs it (the OpenImageIO
+# module for images, the Assimp one for FBX/COLLADA/.x/3DS meshes):
+# build/lib/crackkit/ beside build/bin/ (and PREFIX/lib/crackkit/ when
+# installed), found relative to the tool. `define` tells core it is linked.
+function(crackkit_module name source define)
+  if(CRACKKIT_SANITIZE)
+    # LeakSanitizer (GCC 12) crashes at exit walking the dynamic TLS of a
+    # library dlopen'ed after start ("Tracer caught signal 11"), as
+    # OpenImageIO's is when its module is loaded late: sanitized builds link
+    # the modules, so they load at start; dlopen() then finds them loaded.
+    add_library(crackkit_${name} SHARED ${source})
+    target_link_libraries(crackkit_core PUBLIC crackkit_${name})
+    target_compile_definitions(crackkit_core PRIVATE ${define})
+  else()
+    add_library(crackkit_${name} MODULE ${source})
+    # Every tool that reads such files needs the module built beside it.
+    add_dependencies(crackkit_core crackkit_${name})
+  endif()
+  target_include_directories(crackkit_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(crackkit_${name} PRIVATE ${ARGN})
+  set_target_properties(crackkit_${name} PROPERTIES PREFIX "lib" OUTPUT_NAME crackkit_${name}
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/crackkit)
+  install(TARGETS crackkit_${name} LIBRARY DESTINATION lib/crackkit)
+endfunction()
+crackkit_module(oiio imageio/oiio_module.cpp CRACKKIT_OIIO_LINKED OpenImageIO::OpenImageIO)
+crackkit_module(assimp assimp/assimp_module.cpp CRACKKIT_ASSIMP_LINKED assimp::assimp)
 # grow: crackgrow + cracklayer.
 crackkit_component(grow crackkit_core)
 # cells: enclose, volumize (CGAL arrangements), mesh (CGAL CDT), library.

@@ -8,6 +8,7 @@
 // that holds meshes, world transform applied in double; the core turns the
 // parts into crackkit meshes (UV convention, materials, validation).
 #include "crackkit/assimp_module.h"
+#include "crackkit/module_abi.hpp"
 
 #include <assimp/Importer.hpp>
 #include <assimp/material.h>
@@ -138,12 +139,7 @@ void add_node(const aiScene& s, const aiNode& node, const Affine& parent, Owner&
   for (unsigned c = 0; c < node.mNumChildren; ++c) add_node(s, *node.mChildren[c], world, o);
 }
 
-void put_error(const std::string& e, char* err, size_t errlen) {
-  if (!err || errlen == 0) return;
-  size_t n = std::min(e.size(), errlen - 1);
-  std::memcpy(err, e.data(), n);
-  err[n] = 0;
-}
+using crackkit::module_abi::put_error;
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 // Plain C entry points (crackkit/imageio_module.h): no C++ types cross the
 // boundary, so the module and the tools need not agree on more than a struct.
 #include "crackkit/imageio_module.h"
+#include "crackkit/module_abi.hpp"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
@@ -27,12 +28,7 @@ void single_threaded() {
   (void)once;
 }
 
-void put_error(const std::string& e, char* err, size_t errlen) {
-  if (!err || errlen == 0) return;
-  size_t n = std::min(e.size(), errlen - 1);
-  std::memcpy(err, e.data(), n);
-  err[n] = 0;
-}
+using crackkit::module_abi::put_error;
 }  // namespace
 
 extern "C" {

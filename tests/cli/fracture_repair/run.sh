@@ -53,13 +53,8 @@ python3 -c "import json; print('clean mesh repairs', json.load(open('on/p.json')
 # Two unit cubes overlapping by an eighth: a self-intersecting target, cut as
 # the solid it bounds (their union, volume 2 - 1/8) into closed pieces.
 python3 - <<'PY'
-V = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)]
-F = [(0, 2, 1), (0, 3, 2), (4, 5, 6), (4, 6, 7), (0, 1, 5), (0, 5, 4), (1, 2, 6), (1, 6, 5), (2, 3, 7), (2, 7, 6), (3, 0, 4), (3, 4, 7)]
-V += [(x + 0.5, y + 0.5, z + 0.5) for x, y, z in V]
-F += [(a + 8, b + 8, c + 8) for a, b, c in F]
-with open("overlap.obj", "w") as f:
-    for p in V: f.write("v %g %g %g\n" % p)
-    for t in F: f.write("f %d %d %d\n" % tuple(i + 1 for i in t))
+from unit_cube import V, F, write_obj
+write_obj("overlap.obj", V + [(x + 0.5, y + 0.5, z + 0.5) for x, y, z in V], F + [(a + 8, b + 8, c + 8) for a, b, c in F])
 PY
 fracture overlap.obj --pattern grid3.json --impact 0.75,0.75,1.5 --spin 10 -o overlap.glb --manifest overlap.json
 echo "self-intersecting: exit $?"
@@ -76,14 +71,8 @@ echo "self-intersecting, --no-repair: exit $?"
 # A box and, beside it, a fin of three triangles on one edge (no 2-manifold):
 # the box is cut, the fin kept whole as the last piece, with a warning.
 python3 - <<'PY'
-V = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)]
-F = [(0, 2, 1), (0, 3, 2), (4, 5, 6), (4, 6, 7), (0, 1, 5), (0, 5, 4), (1, 2, 6), (1, 6, 5), (2, 3, 7), (2, 7, 6), (3, 0, 4), (3, 4, 7)]
-o = len(V)
-V += [(5, 0, 0), (5, 1, 0), (6, 0, 0), (5, 0, 1), (4, 0, 0)]
-F += [(o, o + 1, o + 2), (o, o + 1, o + 3), (o, o + 1, o + 4)]
-with open("fin.obj", "w") as f:
-    for p in V: f.write("v %g %g %g\n" % p)
-    for t in F: f.write("f %d %d %d\n" % tuple(i + 1 for i in t))
+from unit_cube import V, F, write_obj
+write_obj("fin.obj", V + [(5, 0, 0), (5, 1, 0), (6, 0, 0), (5, 0, 1), (4, 0, 0)], F + [(8, 9, 10), (8, 9, 11), (8, 9, 12)])
 PY
 fracture fin.obj --pattern grid3.json --impact 0.5,0.5,1 --spin 10 -o fin.glb --manifest fin.json
 echo "broken component: exit $?"
