@@ -93,6 +93,15 @@ make_pattern() {
 # program has exited, so the status is passed through a file.
 shot() {
   rm -f .shot_rc
+  # Sanitized runs (make test SANITIZE=...): GCC 12's LeakSanitizer tracer
+  # itself crashes now and then at exit ("Tracer caught signal 11") walking
+  # the threads of Mesa's driver, dlopen'ed late; the windowed viewer runs
+  # without the leak check there (ASan and UBSan stay on; the viewer's logic
+  # is leak-checked in test_view).
+  if [ "${CRACKKIT_SANITIZED:-}" = 1 ]; then
+    local ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+    export ASAN_OPTIONS
+  fi
   xvfb-run -a -s "-screen 0 ${CV_SIZE}x24" sh -c 'crackview "$@"; echo $? >.shot_rc' crackview --size "$CV_SIZE" "$@" \
     2>.shot_err
   grep -v '^xvfb-run: error: problem while cleaning up' .shot_err >&2
