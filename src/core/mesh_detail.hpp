@@ -15,7 +15,9 @@ namespace crackkit::detail {
 // Readers return the file's parts in file order (OBJ "o", glTF nodes with a
 // mesh; one unnamed part for OFF/PLY/STL). Positions are final (transforms
 // applied); the caller validates.
-std::vector<NamedMesh> read_obj(const std::string& path, const std::string& bytes);
+// OBJ is read in chunks of about chunk_bytes over threads (the result is the
+// same for any chunking; the tests force small chunks).
+std::vector<NamedMesh> read_obj(const std::string& path, const std::string& bytes, size_t chunk_bytes = size_t{1} << 20);
 std::vector<NamedMesh> read_openmesh(const std::string& path, const std::string& bytes);  // off, ply, stl
 std::vector<NamedMesh> read_gltf(const std::string& path, const std::string& bytes, bool binary);
 std::vector<NamedMesh> read_assimp(const std::string& path, const std::string& bytes);  // fbx, dae, x, 3ds

@@ -88,7 +88,9 @@ void validate_mesh(const Mesh& m, const std::string& file) {
                            " out of range (" + std::to_string(m.materials.size()) + " materials)");
 }
 
-std::vector<NamedMesh> read_mesh_parts(const std::string& path) {
+std::vector<NamedMesh> read_mesh_parts(const std::string& path) { return read_mesh_parts(path, nullptr); }
+
+std::vector<NamedMesh> read_mesh_parts(const std::string& path, const std::string* given) {
   const std::string shown = display_name(path);
   // stdin has no extension: it is read as OBJ, the one text format.
   const std::string ext = path == "-" ? std::string("obj") : extension_lower(path);
@@ -100,15 +102,20 @@ std::vector<NamedMesh> read_mesh_parts(const std::string& path) {
     fail_input(shown, ext.empty() ? std::string("unknown mesh format (no extension; known: ") + list + ")"
                                   : "unknown mesh format '." + ext + "' (known: " + list + ")");
   }
+  // Read first (also for OpenMesh and Assimp): the plain "cannot open"
+  // message, and no module load for a missing file.
+  std::string read;
+  if (!given) read = read_file(path);
+  const std::string& bytes = given ? *given : read;
   std::vector<NamedMesh> parts;
   if (ext == "obj") {
-    parts = detail::read_obj(shown, read_file(path));
+    parts = detail::read_obj(shown, bytes);
   } else if (ext == "gltf" || ext == "glb") {
-    parts = detail::read_gltf(path, read_file(path), ext == "glb");
+    parts = detail::read_gltf(path, bytes, ext == "glb");
   } else if (ext == "off" || ext == "ply" || ext == "stl") {
-    parts = detail::read_openmesh(path, read_file(path));  // read first: the plain "cannot open" message
+    parts = detail::read_openmesh(path, bytes);
   } else {
-    parts = detail::read_assimp(path, read_file(path));  // read first: no module load for a missing file
+    parts = detail::read_assimp(path, bytes);
   }
   if (parts.empty()) fail_input(shown, "empty mesh: no triangles");
   for (auto& p : parts) {
@@ -169,6 +176,7 @@ Mesh merge_parts(const std::vector<NamedMesh>& parts) {
 }
 
 Mesh read_mesh(const std::string& path) { return merge_parts(read_mesh_parts(path)); }
+Mesh read_mesh(const std::string& path, const std::string& bytes) { return merge_parts(read_mesh_parts(path, &bytes)); }
 
 void write_meshes(const std::string& path, const std::vector<NamedMesh>& parts,
                   const std::vector<std::string>& header_comments) {

@@ -8,12 +8,15 @@
 // coordinates, one object per volume, per-corner attributes, material names),
 // so OBJ is read here: only v, vt, vn, f, o, usemtl and mtllib matter and
 // everything else (g, s, l, p, curves) is ignored.
+#include <algorithm>
+#include <deque>
 #include <filesystem>
 #include <map>
 #include <string_view>
 
 #include "crackkit/error.hpp"
 #include "crackkit/files.hpp"
+#include "crackkit/parallel.hpp"
 #include "mesh_detail.hpp"
 
 namespace fs = std::filesystem;
@@ -61,7 +64,7 @@ bool parse_long(std::string_view t, long& v) {
 
 // Lines with their 1-based numbers; a trailing backslash continues a line.
 template <class F>
-void for_each_line(const std::string& bytes, F&& f) {
+void for_each_line(std::string_view bytes, F&& f) {
   size_t pos = 0;
   int number = 0;
   std::string joined;
@@ -143,7 +146,7 @@ struct RawFace {
 
 }  // namespace
 
-std::vector<NamedMesh> read_obj(const std::string& file, const std::string& bytes) {
+std::vector<NamedMesh> read_obj(const std::string& file, const std::string& bytes, size_t chunk_bytes) {
   std::vector<Vec3> pos, nrm;
   std::vector<Vec2> uv;
   std::vector<RawFace> faces;
@@ -188,65 +191,126 @@ std::vector<NamedMesh> read_obj(const std::string& file, const std::string& byte
     }
     return true;
   };
-  std::vector<std::string_view> tok;
-  for_each_line(bytes, [&](std::string_view raw, int line) {
-    std::string_view s = trim(raw);
-    if (s.empty() || s[0] == '#') return;
-    if (!valid_utf8(s)) fail_line(line, "not valid UTF-8 text");
-    // Most lines of a big mesh are "v X Y Z" and "f A B C" (plain or A/B/C
-    // indices): read in place. Anything else, and any line these fast paths
-    // do not take exactly, goes through the general reading below (which
-    // also gives the errors).
-    if (s.size() > 2 && (s[0] == 'v' || s[0] == 'f') && s[1] == ' ') {
-      const char* p = s.data() + 2;
-      const char* e = s.data() + s.size();
-      auto blank = [&] {
-        while (p < e && (*p == ' ' || *p == '\t')) ++p;
-      };
-      auto ends_token = [&] { return p == e || *p == ' ' || *p == '\t'; };
-      if (s[0] == 'v') {
-        double v[3];
-        bool ok = true;
-        for (int k = 0; k < 3 && ok; ++k) {
-          blank();
-          auto r = std::from_chars(p, e, v[k]);
-          ok = r.ec == std::errc() && r.ptr != p && std::isfinite(v[k]);
-          p = r.ptr;
-          ok = ok && ends_token();
-        }
+  // The lines, in chunks over threads (a big mesh is mostly "v X Y Z",
+  // "vt U V", "vn X Y Z" and "f A B C" lines with plain or A/B/C indices):
+  // each chunk reads those in place into pools of its own and records every
+  // line's kind; any other line, and any line the fast reading does not take
+  // exactly, is kept for the replay. The replay then goes through the lines
+  // in file order on one thread: the chunks' pools appended as their lines
+  // come, the kept lines read by the general code below (which holds the
+  // state: objects, materials, and gives the errors, so the first error in the
+  // file is the one reported). The result does not depend on the chunking.
+  const bool ascii = valid_utf8(bytes);  // then no line needs the check
+  enum Kind : uint8_t { kV, kVt, kVn, kF, kKept, kBlank };
+  struct Kept {
+    int line;  // in its chunk, 1-based
+    std::string_view text;
+  };
+  struct Chunk {
+    size_t begin = 0, end = 0;
+    int first_line = 1;  // its first line's number in the file (1-based)
+    std::vector<uint8_t> kinds;
+    std::vector<Vec3> pos, nrm;
+    std::vector<Vec2> uv;
+    std::vector<std::array<long, 3>> corners;
+    std::vector<std::pair<int, uint32_t>> faces;  // (line in chunk, corner count)
+    std::vector<Kept> kept;
+    std::deque<std::string> joined;  // backslash-continued lines, kept by their text (stable addresses)
+  };
+  auto fast_line = [&](std::string_view s, Chunk& ch) -> Kind {
+    const size_t key_len = s.size() > 3 && s[0] == 'v' && (s[1] == 't' || s[1] == 'n') ? 2 : 1;
+    if (!(s.size() > key_len + 1 && (s[0] == 'v' || s[0] == 'f') && s[key_len] == ' ')) return kKept;
+    const char* p = s.data() + key_len + 1;
+    const char* e = s.data() + s.size();
+    auto blank = [&] {
+      while (p < e && (*p == ' ' || *p == '\t')) ++p;
+    };
+    auto ends_token = [&] { return p == e || *p == ' ' || *p == '\t'; };
+    if (s[0] == 'v') {
+      // v: 3 numbers; vn: 3; vt: 1 to 3 (w, the third, is not kept).
+      const int least = key_len == 2 && s[1] == 't' ? 1 : 3;
+      double v[3] = {0, 0, 0};
+      bool ok = true;
+      for (int got = 0; got < 3 && ok; ++got) {
         blank();
-        if (ok && p == e) {
-          pos.push_back({v[0], v[1], v[2]});
-          return;
-        }
-      } else {
-        size_t first = corners.size();
-        bool ok = true;
-        while (ok) {
-          blank();
-          if (p == e) break;
-          std::array<long, 3> c{0, 0, 0};
-          for (int k = 0; k < 3 && ok; ++k) {
-            auto r = std::from_chars(p, e, c[k]);
-            ok = r.ec == std::errc() && r.ptr != p && c[k] != 0;
-            p = r.ptr;
-            if (!ok || ends_token()) break;
-            ok = *p == '/' && k < 2;
-            ++p;
-          }
-          ok = ok && ends_token();
-          if (ok) corners.push_back(c);
-        }
-        size_t count = corners.size() - first;
-        if (ok && count >= 3) {
-          faces.push_back({line, part, material, static_cast<long>(pos.size()), static_cast<long>(uv.size()),
-                           static_cast<long>(nrm.size()), first, count});
-          part_used = true;
-          return;
-        }
-        corners.resize(first);
+        if (p == e && got >= least) break;
+        auto r = std::from_chars(p, e, v[got]);
+        ok = r.ec == std::errc() && r.ptr != p && std::isfinite(v[got]);
+        p = r.ptr;
+        ok = ok && ends_token();
       }
+      blank();
+      if (!ok || p != e) return kKept;
+      if (key_len == 1) return ch.pos.push_back({v[0], v[1], v[2]}), kV;
+      if (s[1] == 'n') return ch.nrm.push_back({v[0], v[1], v[2]}), kVn;
+      return ch.uv.push_back({v[0], 1.0 - v[1]}), kVt;  // OBJ is v-up, Mesh is glTF's v-down
     }
+    const size_t first = ch.corners.size();
+    bool ok = true;
+    while (ok) {
+      blank();
+      if (p == e) break;
+      std::array<long, 3> c{0, 0, 0};
+      for (int k = 0; k < 3 && ok; ++k) {
+        auto r = std::from_chars(p, e, c[k]);
+        ok = r.ec == std::errc() && r.ptr != p && c[k] != 0;
+        p = r.ptr;
+        if (!ok || ends_token()) break;
+        ok = *p == '/' && k < 2;
+        ++p;
+      }
+      ok = ok && ends_token();
+      if (ok) ch.corners.push_back(c);
+    }
+    const size_t count = ch.corners.size() - first;
+    if (ok && count >= 3) return kF;
+    ch.corners.resize(first);
+    return kKept;
+  };
+  auto read_chunk = [&](Chunk& ch) {
+    std::string_view part(bytes.data() + ch.begin, ch.end - ch.begin);
+    for_each_line(part, [&](std::string_view raw, int local) {
+      std::string_view s = trim(raw);
+      if (s.empty() || s[0] == '#') return ch.kinds.push_back(kBlank);
+      Kind k = ascii || valid_utf8(s) ? fast_line(s, ch) : kKept;
+      if (k == kF) ch.faces.push_back({local, static_cast<uint32_t>(ch.corners.size())});
+      if (k == kKept) {
+        if (s.data() < bytes.data() || s.data() >= bytes.data() + bytes.size()) {  // a joined line
+          ch.joined.emplace_back(s);
+          s = ch.joined.back();
+        }
+        ch.kept.push_back({local, s});
+      }
+      ch.kinds.push_back(k);
+    });
+  };
+  // Chunks of about `chunk_bytes` (at most 1024), each cut after a newline
+  // that does not continue its line (no backslash before it, as
+  // for_each_line reads them); each chunk's first line number from the
+  // newlines in the chunks before it.
+  auto line_ends_at = [&](size_t cut) {  // bytes[cut - 1] ends a line that goes on no further
+    if (bytes[cut - 1] != '\n') return false;
+    size_t k = cut - 1;
+    if (k > 0 && bytes[k - 1] == '\r') --k;
+    return k == 0 || bytes[k - 1] != '\\';
+  };
+  std::vector<Chunk> chunks(std::clamp<size_t>(bytes.size() / std::max<size_t>(chunk_bytes, 1), 1, 1024));
+  for (size_t i = 0, at = 0; i < chunks.size(); ++i) {
+    chunks[i].begin = at;
+    size_t cut = i + 1 == chunks.size() ? bytes.size() : std::max(at, bytes.size() * (i + 1) / chunks.size());
+    while (cut < bytes.size() && (cut == 0 || !line_ends_at(cut))) ++cut;
+    chunks[i].end = at = cut;
+  }
+  std::vector<size_t> newlines(chunks.size());
+  parallel_for(chunks.size(), 0, [&](size_t i, unsigned) {
+    read_chunk(chunks[i]);
+    newlines[i] = static_cast<size_t>(std::count(bytes.data() + chunks[i].begin, bytes.data() + chunks[i].end, '\n'));
+  });
+  for (size_t i = 1; i < chunks.size(); ++i) chunks[i].first_line = chunks[i - 1].first_line + static_cast<int>(newlines[i - 1]);
+
+  std::vector<std::string_view> tok;
+  auto general = [&](std::string_view s, int line) {
+    if (!ascii && !valid_utf8(s)) fail_line(line, "not valid UTF-8 text");
     split_ws(s, tok);
     std::string_view key = tok[0];
     if (key == "v") {
@@ -303,7 +367,36 @@ std::vector<NamedMesh> read_obj(const std::string& file, const std::string& byte
       for (size_t i = 1; i < tok.size(); ++i) mtllibs.emplace_back(tok[i]);
     }
     // g, s, l, p, vp, curves, ...: not meshes' business here.
-  });
+  };
+  for (Chunk& ch : chunks) {
+    size_t ip = 0, it = 0, in = 0, iface = 0, ik = 0;
+    pos.reserve(pos.size() + ch.pos.size());
+    uv.reserve(uv.size() + ch.uv.size());
+    nrm.reserve(nrm.size() + ch.nrm.size());
+    corners.reserve(corners.size() + ch.corners.size());
+    size_t corner_at = 0;
+    for (uint8_t k : ch.kinds) {
+      switch (k) {
+        case kV: pos.push_back(ch.pos[ip++]); break;
+        case kVt: uv.push_back(ch.uv[it++]); break;
+        case kVn: nrm.push_back(ch.nrm[in++]); break;
+        case kF: {
+          const auto& [local, corner_end] = ch.faces[iface++];
+          faces.push_back({ch.first_line + local - 1, part, material, static_cast<long>(pos.size()),
+                           static_cast<long>(uv.size()), static_cast<long>(nrm.size()), corners.size(),
+                           corner_end - corner_at});
+          corners.insert(corners.end(), ch.corners.begin() + static_cast<std::ptrdiff_t>(corner_at),
+                         ch.corners.begin() + static_cast<std::ptrdiff_t>(corner_end));
+          corner_at = corner_end;
+          part_used = true;
+          break;
+        }
+        case kKept: general(ch.kept[ik].text, ch.first_line + ch.kept[ik].line - 1), ++ik; break;
+        default: break;
+      }
+    }
+    ch = Chunk{};  // its memory back before the next
+  }
 
   std::map<std::string, MtlEntry> mtl;
   fs::path dir = file == "<stdin>" ? fs::path() : fs::path(file).parent_path();

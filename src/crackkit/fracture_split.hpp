@@ -132,9 +132,14 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
                                       OnePassTimings* timings = nullptr,
                                       SplitCounts* counts = nullptr);
 
-// Whether the target intersects itself (CGAL PMP::does_self_intersect): the
-// diagnosis when split_by_walls cannot find a consistent cut.
-bool self_intersects(const GeoMesh& target);
+// Whether the target intersects itself: CGAL PMP::does_self_intersect's
+// answer (the same pair tests; a degenerate triangle counts), found through a
+// uniform grid rather than its box_intersection_d, over `threads` workers
+// (0: one per hardware thread). Checked on every closed target before it is
+// cut (self_intersect.cpp).
+bool self_intersects(const GeoMesh& target, unsigned threads = 1);
+// CGAL's own PMP::does_self_intersect, the oracle of the tests.
+bool self_intersects_cgal(const GeoMesh& target);
 // Resolves the target's self-intersections the way CGAL's (experimental)
 // autorefinement does: every intersection made an edge, the patches inside
 // the solid removed, the rest stitched, so `out` bounds the solid the target

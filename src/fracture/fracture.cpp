@@ -9,6 +9,9 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <future>
+#include <mutex>
+#include <optional>
 #include <numeric>
 #include <unordered_map>
 
@@ -141,6 +144,19 @@ struct FractureTarget::Data {
   Mesh valid;             // the components that are oriented 2-manifolds (only when some are not)
   Mesh whole;             // the others, kept whole (uncut)
   size_t whole_components = 0, whole_bad_edges = 0;
+  // Whether it is closed and intersects itself. Every closed target is
+  // checked (a self-intersection away from the cracks still gives pieces
+  // whose volumes do not add up to the solid's), on a thread of its own from
+  // the moment it is prepared: the cut goes on meanwhile in the core time it
+  // leaves idle, and fracture() waits for the answer before it returns. A
+  // self-intersecting target is cut as the solid it bounds, resolved by the
+  // first fracture that asks (opt.resolve_self_intersections) and kept for
+  // the next ones; `resolved` is null when CGAL cannot resolve it.
+  std::shared_future<bool> self_intersection_check;
+  bool self_intersecting() const { return closed && self_intersection_check.get(); }
+  mutable std::once_flag resolving;
+  mutable Mesh solid;
+  mutable std::shared_ptr<const Data> resolved;
 };
 
 namespace {
@@ -236,6 +252,10 @@ std::shared_ptr<const FractureTarget::Data> prepare_target(const Mesh& mesh, boo
     fail_input("", "the target is closed but inside out (negative volume): flip its triangles first");
   d->corner_normal = corner_normals(*d->mesh, d->geo);
   d->bounds = bounds_of(d->geo.points);
+  if (d->closed) {
+    const GeoMesh* geo = &d->geo;  // in *d, which outlives the check: the last future waits for it
+    d->self_intersection_check = std::async(std::launch::async, [geo] { return self_intersects(*geo, 1); }).share();
+  }
   return d;
 }
 
@@ -1015,23 +1035,35 @@ void add_whole(const Source& src, const FractureOptions& opt, FractureResult& r)
                        std::to_string(r.pieces.size() - 1));
 }
 
-// fracture_once, and on a self-intersecting target (opt permitting) again on
-// the solid it bounds.
+// fracture_once on the target, or (opt permitting) on the solid a
+// self-intersecting target bounds.
 FractureResult fracture_resolving(const Source& src, const Pattern& pattern, const Walls& walls, const Placement& pl,
                                   const FractureOptions& opt) {
-  const std::string refused = "the target self-intersects where the cracks cut it";
-  try {
-    return fracture_once(src, pattern, walls, pl, opt);
-  } catch (const SelfIntersecting&) {
-    if (!opt.resolve_self_intersections) fail_input("", refused + " (repair it first, e.g. with PMP::autorefine)");
+  const std::string refused = "the target intersects itself";
+  if (!src.closed || src.self_intersection_check.wait_for(std::chrono::seconds(0)) != std::future_status::ready ||
+      !src.self_intersection_check.get()) {
+    // Cut as it is while the check runs; the check's answer decides.
+    std::optional<FractureResult> r;
+    try {
+      r = fracture_once(src, pattern, walls, pl, opt);
+    } catch (const SelfIntersecting&) {  // the cut failed there; an open target cannot be resolved
+      if (!src.closed) fail_input("", refused + " where the cracks cut it (repair it first, e.g. with PMP::autorefine)");
+    } catch (const Error&) {
+      if (!src.self_intersecting()) throw;
+    }
+    if (!src.self_intersecting()) return std::move(*r);
   }
-  auto t0 = Clock::now();
-  Mesh solid;
-  if (!resolved_solid(src, solid)) fail_input("", refused + ", and CGAL's autorefinement cannot resolve it");
-  std::shared_ptr<const Source> resolved = prepare_target(solid, false);
-  const double prepare = secs_since(t0);
+  if (!opt.resolve_self_intersections) fail_input("", refused + " (repair it first, e.g. with PMP::autorefine)");
+  double prepare = 0;
+  std::call_once(src.resolving, [&] {
+    auto t0 = Clock::now();
+    if (resolved_solid(src, src.solid)) src.resolved = prepare_target(src.solid, false);
+    prepare = secs_since(t0);
+  });
+  if (!src.resolved || src.resolved->self_intersecting())
+    fail_input("", refused + ", and CGAL's autorefinement cannot resolve it");
   try {
-    FractureResult r = fracture_once(*resolved, pattern, walls, pl, opt);
+    FractureResult r = fracture_once(*src.resolved, pattern, walls, pl, opt);
     r.stats.seconds_prepare += prepare;
     r.stats.seconds_total += prepare;
     r.warnings.push_back(refused + ": fractured as the solid it bounds (its self-intersections resolved by CGAL's "
@@ -1097,7 +1129,7 @@ FractureResult fracture_once(const Source& src, const Pattern& pattern, const Wa
                                  opt.threads, &tm, &ct);
         } catch (const NotGeneralPosition& e) {
           if (attempt < kMaxNudges) continue;
-          if (self_intersects(src.geo)) throw SelfIntersecting{};
+          if (src.closed ? src.self_intersecting() : self_intersects(src.geo, opt.threads)) throw SelfIntersecting{};
           fail_input("", "cannot cut the target: the pattern is still in special position after " +
                              std::to_string(kMaxNudges) + " moves (" + e.what + ")");
         }

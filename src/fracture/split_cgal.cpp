@@ -452,7 +452,7 @@ std::vector<SplitPart> split_by_volumes(const GeoMesh& target, bool target_close
   return parts;
 }
 
-bool self_intersects(const GeoMesh& target) {
+bool self_intersects_cgal(const GeoMesh& target) {
   SM m;
   build_mesh(target, nullptr, false, m, "the target");
   return PMP::does_self_intersect(m);

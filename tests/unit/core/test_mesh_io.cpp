@@ -16,6 +16,7 @@
 #include "crackkit/error.hpp"
 #include "crackkit/files.hpp"
 #include "crackkit/mesh.hpp"
+#include "core/mesh_detail.hpp"
 
 using namespace crackkit;
 namespace fs = std::filesystem;
@@ -152,6 +153,53 @@ TEST(MeshObj, ReadsObjectsMaterialsAndCornerAttributes) {
   EXPECT_EQ(all.positions.size(), 7u);
   EXPECT_EQ(all.triangles.size(), 3u);
   EXPECT_EQ(all.materials.size(), 2u);
+}
+
+// OBJ is read in chunks over threads, replayed in file order: any chunking
+// gives the same parts, bit for bit, and the same first error. The text mixes
+// every kind of line the fast reading takes or leaves (objects, materials,
+// negative and forward indices, polygons, a vertex with w and colours, vt
+// with one or three numbers, CRLF, backslash continuations, comments).
+TEST(MeshObj, ChunkedReadingIsTheSame) {
+  std::string text = "mtllib none.mtl\n";
+  for (int k = 0; k < 40; ++k) {
+    const std::string n = std::to_string(k);
+    text += "o part" + n + "\r\nv 0 0 " + n + "\nv 1 0 " + n + " 1.0 0.5 0.5 0.5\nv 1 1 " + n + "\nv 0 \\\n 1 " + n +
+            "\n# a comment\nvt 0\nvt 1 0 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl m" + std::to_string(k % 3) +
+            "\nf -4/-4/-1 -3/-3/-1 -2/-2/-1 -1/-1/-1\n\ng group\ns 1\nf -4 -2 -1\n";
+  }
+  auto same = [](const std::vector<NamedMesh>& a, const std::vector<NamedMesh>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i) {
+      const Mesh &x = a[i].mesh, &y = b[i].mesh;
+      if (a[i].name != b[i].name || x.triangles != y.triangles || x.tri_material != y.tri_material ||
+          x.positions.size() != y.positions.size() || x.uvs.size() != y.uvs.size() ||
+          x.normals.size() != y.normals.size() || x.materials.size() != y.materials.size())
+        return false;
+      for (size_t v = 0; v < x.positions.size(); ++v)
+        if (!(x.positions[v] == y.positions[v])) return false;
+      for (size_t v = 0; v < x.uvs.size(); ++v)
+        if (x.uvs[v].x != y.uvs[v].x || x.uvs[v].y != y.uvs[v].y) return false;
+      for (size_t m = 0; m < x.materials.size(); ++m)
+        if (x.materials[m].name != y.materials[m].name) return false;
+    }
+    return true;
+  };
+  const auto whole = detail::read_obj("t.obj", text, text.size() + 1);
+  ASSERT_EQ(whole.size(), 40u);
+  EXPECT_EQ(whole[3].mesh.triangles.size(), 3u);
+  for (size_t chunk : {size_t{1}, size_t{7}, size_t{64}, size_t{1000}})
+    EXPECT_TRUE(same(detail::read_obj("t.obj", text, chunk), whole)) << "chunks of " << chunk << " bytes";
+  // An error in the middle: the same line reported however it is cut.
+  const size_t mid = text.find('\n', text.size() / 2) + 1;
+  std::string bad = text.substr(0, mid) + "v 1 two 3\n" + text.substr(mid);
+  std::string first;
+  for (size_t chunk : {bad.size() + 1, size_t{1}, size_t{13}, size_t{500}}) {
+    std::string e = error_text([&] { detail::read_obj("bad.obj", bad, chunk); });
+    if (first.empty()) first = e;
+    EXPECT_EQ(e, first) << "chunks of " << chunk << " bytes";
+  }
+  EXPECT_NE(first.find("cannot parse 'two' as a number"), std::string::npos) << first;
 }
 
 // A vertex used with two different UVs becomes two vertices (glTF-style
