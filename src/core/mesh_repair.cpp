@@ -365,13 +365,33 @@ void repair_mesh(Mesh& mesh, const RepairOptions& opt, RepairReport& report) {
     }
     return false;
   };
+  // Component c lies inside o when its box does and so do its extreme
+  // vertices along each axis and a point of its first triangle: a component
+  // that intersects o (a character's arm pushed into its torso) has some of
+  // them outside and is no cavity; it stays outward for the resolution of
+  // the self-intersections (fracture).
+  auto nested = [&](int c, int o) {
+    for (int k = 0; k < 3; ++k)
+      if (box[c][0][k] < box[o][0][k] || box[c][1][k] > box[o][1][k]) return false;
+    std::array<Vec3, 7> probe;
+    std::array<bool, 6> found{};
+    for (uint32_t t : members[c])
+      for (uint32_t v : geo(t))
+        for (int k = 0; k < 3; ++k) {
+          if (!found[2 * k] || gpos[v][k] < probe[2 * k][k]) probe[2 * k] = gpos[v], found[2 * k] = true;
+          if (!found[2 * k + 1] || gpos[v][k] > probe[2 * k + 1][k]) probe[2 * k + 1] = gpos[v], found[2 * k + 1] = true;
+        }
+    const Tri g = geo(members[c][0]);
+    probe[6] = (gpos[g[0]] + gpos[g[1]] + gpos[g[2]]) / 3;
+    for (const Vec3& p : probe)
+      if (!inside(p, o)) return false;
+    return true;
+  };
   size_t outward = 0, cavities = 0;
   for (int c : closed) {
-    Tri g = geo(members[c][0]);
-    const Vec3 p = (gpos[g[0]] + gpos[g[1]] + gpos[g[2]]) / 3;
     int depth = 0;
     for (int o : closed)
-      if (o != c && inside(p, o)) ++depth;
+      if (o != c && nested(c, o)) ++depth;
     const double v = signed_volume6(c);
     const bool want_positive = depth % 2 == 0;
     if (v != 0 && (v > 0) != want_positive) {

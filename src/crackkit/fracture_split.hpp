@@ -144,7 +144,9 @@ bool self_intersects_cgal(const GeoMesh& target);
 // autorefinement does: every intersection made an edge, the patches inside
 // the solid removed, the rest stitched, so `out` bounds the solid the target
 // encloses (overlapping parts: their union). `source`: per triangle of `out`,
-// the target triangle it lies in. False when CGAL cannot fix them all.
+// the target triangle it lies in. False when CGAL gives up. Its new points
+// are rounded to doubles, so `out` may hold slivers between two vertices at
+// one position and must be welded, repaired and checked again.
 bool resolve_self_intersections(const GeoMesh& target, GeoMesh& out, std::vector<int>& source);
 
 // Naive baseline (bench, cross-check): corefine_and_compute_intersection of the

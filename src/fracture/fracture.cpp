@@ -20,6 +20,7 @@
 #include "crackkit/geometry.hpp"
 #include "crackkit/manifold.hpp"
 #include "crackkit/parallel.hpp"
+#include "crackkit/repair.hpp"
 #include "crackkit/rng.hpp"
 
 namespace crackkit {
@@ -1057,7 +1058,14 @@ FractureResult fracture_resolving(const Source& src, const Pattern& pattern, con
   double prepare = 0;
   std::call_once(src.resolving, [&] {
     auto t0 = Clock::now();
-    if (resolved_solid(src, src.solid)) src.resolved = prepare_target(src.solid, false);
+    if (resolved_solid(src, src.solid)) {
+      // Welded by position, and cleared of what the snapping of close
+      // points (resolve_self_intersections) can leave: a triangle twice, or a
+      // pair facing opposite ways.
+      RepairReport fixes;
+      repair_mesh(src.solid, RepairOptions{0.0}, fixes);
+      src.resolved = prepare_target(src.solid, false);
+    }
     prepare = secs_since(t0);
   });
   if (!src.resolved || src.resolved->self_intersecting())

@@ -35,6 +35,7 @@
 
 #include "crackkit/error.hpp"
 #include "crackkit/fracture_split.hpp"
+#include "crackkit/geometry.hpp"
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 
@@ -458,13 +459,67 @@ bool self_intersects_cgal(const GeoMesh& target) {
   return PMP::does_self_intersect(m);
 }
 
+namespace {
+
+// Merges the points of g within `eps` of one another (each into the lowest
+// id of its cluster, through a grid of eps-cells) and drops the triangles
+// that collapse; `source` follows the triangles.
+void snap_close_points(GeoMesh& g, std::vector<int>& source, double eps) {
+  struct Cell {
+    int64_t x, y, z;
+    bool operator==(const Cell& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct CellHash {
+    size_t operator()(const Cell& c) const {
+      return std::hash<int64_t>()(c.x * 73856093 ^ c.y * 19349663 ^ c.z * 83492791);
+    }
+  };
+  auto cell_of = [&](const Vec3& p) {
+    return Cell{static_cast<int64_t>(std::floor(p.x / eps)), static_cast<int64_t>(std::floor(p.y / eps)),
+                static_cast<int64_t>(std::floor(p.z / eps))};
+  };
+  std::unordered_map<Cell, std::vector<uint32_t>, CellHash> grid;
+  for (uint32_t v = 0; v < g.points.size(); ++v) grid[cell_of(g.points[v])].push_back(v);
+  std::vector<uint32_t> parent(g.points.size());
+  for (uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
+  auto find = [&](uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (uint32_t v = 0; v < g.points.size(); ++v) {
+    const Cell c = cell_of(g.points[v]);
+    for (int64_t dz = -1; dz <= 1; ++dz)
+      for (int64_t dy = -1; dy <= 1; ++dy)
+        for (int64_t dx = -1; dx <= 1; ++dx) {
+          auto it = grid.find(Cell{c.x + dx, c.y + dy, c.z + dz});
+          if (it == grid.end()) continue;
+          for (uint32_t w : it->second)
+            if (w > v && length(g.points[w] - g.points[v]) <= eps) {
+              uint32_t a = find(v), b = find(w);
+              if (a != b) parent[std::max(a, b)] = std::min(a, b);
+            }
+        }
+  }
+  size_t kept = 0;
+  for (size_t t = 0; t < g.tris.size(); ++t) {
+    std::array<uint32_t, 3> tri{find(g.tris[t][0]), find(g.tris[t][1]), find(g.tris[t][2])};
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
+    g.tris[kept] = tri;
+    source[kept++] = source[t];
+  }
+  g.tris.resize(kept);
+  source.resize(kept);
+}
+
+}  // namespace
+
 bool resolve_self_intersections(const GeoMesh& target, GeoMesh& out, std::vector<int>& source) {
   SM m;
   build_mesh(target, nullptr, false, m, "the target");
   SourceVisitor vis;
   vis.m1 = &m;
   bool fixed = PMP::experimental::autorefine_and_remove_self_intersections(m, CGAL::parameters::visitor(vis));
-  if (!fixed || PMP::does_self_intersect(m)) return false;
+  if (!fixed) return false;  // the caller welds, repairs and checks what comes out
   auto fsrc = m.property_map<FD, int>("f:src").first;
   out = GeoMesh{};
   source.clear();
@@ -485,6 +540,17 @@ bool resolve_self_intersections(const GeoMesh& target, GeoMesh& out, std::vector
     out.tris.push_back(tri);
     source.push_back(fsrc[f]);
   }
+  // The refinement rounds its new points to doubles: one point where an
+  // intersection falls on an edge of both parts can come out as two, a
+  // rounding error apart, with a sliver between them. Points within 1e-9 of
+  // the diagonal (far below any modelled feature, far above the rounding)
+  // are one; the slivers collapse, and the solid stays closed (a collapsed
+  // sliver's two other edges are one edge, used once each way).
+  Vec3 lo = out.points.empty() ? Vec3{} : out.points[0], hi = lo;
+  for (const Vec3& p : out.points)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  const double eps = 1e-9 * length(hi - lo);
+  if (eps > 0) snap_close_points(out, source, eps);
   return true;
 }
 

@@ -155,6 +155,28 @@ TEST(Repair, NestedShellBecomesACavity) {
   repaired_and_broken("nested", m, {"cavity"}, 8 - 1);
 }
 
+TEST(Repair, IntersectingShellsAreNoCavities) {
+  // An arm pushed into a bigger box from the side, its end face (where its
+  // first triangle lies) inside it, and a box whose corner pokes into the big
+  // one: both stay outward, neither is a cavity; turned inside out first,
+  // each is turned back outward.
+  Mesh big = faces_box({-1, -1, -1}, {1, 1, 1}, 2);
+  Mesh arm = faces_box({-2, -0.3, -0.3}, {-0.7, 0.3, 0.3}, 2), corner = faces_box({0.6, 0.6, 0.6}, {1.6, 1.6, 1.6}, 2);
+  for (const Mesh* part : {&arm, &corner}) {
+    Mesh m = append(big, *part);
+    RepairReport report;
+    repaired(m, RepairOptions{}, report);
+    EXPECT_TRUE(kinds(report).empty()) << "left as it is";
+    Mesh flipped = *part;
+    for (size_t t = 0; t < flipped.triangles.size(); ++t) flip(flipped, t);
+    Mesh f = append(big, flipped);
+    RepairReport r2;
+    Mesh fixed = repaired(f, RepairOptions{}, r2);
+    EXPECT_EQ(kinds(r2), std::vector<std::string>{"outward"});
+    EXPECT_GT(signed_volume(fixed), 8.0) << "both outward: more than the big box alone";
+  }
+}
+
 TEST(Repair, AssemblySharingAFaceBecomesOneSolid) {
   // Two unit boxes side by side, each closed, the face between them twice
   // (opposite ways): dropped, the two become one 2 x 1 x 1 solid.
