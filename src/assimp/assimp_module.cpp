@@ -34,7 +34,8 @@ struct PartData {
 struct Owner {
   std::vector<PartData> parts;
   std::vector<crackkit_assimp_part> cparts;
-  std::vector<std::string> mat_names, mat_textures;
+  std::vector<std::string> mat_names, mat_textures, mat_formats;
+  std::vector<std::string> mat_images;  // an embedded (encoded) image's bytes, copied out of the importer
   std::vector<crackkit_assimp_material> cmats;
 };
 
@@ -65,7 +66,7 @@ int wrap_of(aiTextureMapMode mode) {
   }
 }
 
-void read_material(const aiMaterial& m, Owner& o) {
+void read_material(const aiScene& s, const aiMaterial& m, Owner& o) {
   aiString name;
   m.Get(AI_MATKEY_NAME, name);
   // Assimp invents "DefaultMaterial" for a file without materials: the core
@@ -83,8 +84,15 @@ void read_material(const aiMaterial& m, Owner& o) {
   if (m.GetTexture(aiTextureType_BASE_COLOR, 0, &tex, nullptr, nullptr, nullptr, nullptr, mode) != AI_SUCCESS &&
       m.GetTexture(aiTextureType_DIFFUSE, 0, &tex, nullptr, nullptr, nullptr, nullptr, mode) != AI_SUCCESS)
     tex.Clear();
-  // "*N" names an image embedded in the file; crackkit keeps textures as paths.
-  o.mat_textures.push_back(tex.length > 0 && tex.data[0] != '*' ? tex.C_Str() : "");
+  // An image the file embeds ("*N", or a file name FBX keeps its Content
+  // under) comes with the material when it is an encoded file; raw texels
+  // (mHeight > 0) are not kept.
+  const aiTexture* embedded = tex.length > 0 ? s.GetEmbeddedTexture(tex.C_Str()) : nullptr;
+  if (embedded && (embedded->mHeight != 0 || embedded->mWidth == 0)) embedded = nullptr;  // compressed: mWidth bytes
+  o.mat_images.push_back(embedded ? std::string(reinterpret_cast<const char*>(embedded->pcData), embedded->mWidth) : "");
+  o.mat_formats.push_back(embedded ? embedded->achFormatHint : "");
+  if (embedded && tex.data[0] == '*' && embedded->mFilename.length > 0) tex = embedded->mFilename;  // its own name
+  o.mat_textures.push_back(tex.length > 0 && (tex.data[0] != '*' || embedded) ? tex.C_Str() : "");
   cm.wrap_u = wrap_of(mode[0]);
   cm.wrap_v = wrap_of(mode[1]);
   o.cmats.push_back(cm);
@@ -165,11 +173,14 @@ int crackkit_assimp_read(const char* path, const void* bytes, size_t size, crack
       return CRACKKIT_ASSIMP_CANNOT_READ;
     }
     auto o = std::make_unique<Owner>();
-    for (unsigned i = 0; i < s->mNumMaterials; ++i) read_material(*s->mMaterials[i], *o);
+    for (unsigned i = 0; i < s->mNumMaterials; ++i) read_material(*s, *s->mMaterials[i], *o);
     add_node(*s, *s->mRootNode, Affine{}, *o);
     for (size_t i = 0; i < o->cmats.size(); ++i) {
       o->cmats[i].name = o->mat_names[i].c_str();
       o->cmats[i].texture = o->mat_textures[i].c_str();
+      o->cmats[i].image_format = o->mat_formats[i].c_str();
+      o->cmats[i].image = reinterpret_cast<const unsigned char*>(o->mat_images[i].data());
+      o->cmats[i].image_size = o->mat_images[i].size();
     }
     for (const PartData& p : o->parts) {
       crackkit_assimp_part c{};

@@ -77,6 +77,9 @@ std::vector<NamedMesh> read_assimp(const std::string& path, const std::string& b
   std::unique_ptr<crackkit_assimp_scene, decltype(mod.free)> owned(&s, mod.free);
 
   std::vector<Material> materials;
+  // One TextureImage per distinct embedded image, shared by its materials.
+  std::map<std::string, std::shared_ptr<const TextureImage>> images;
+  const std::string stem = path == "-" ? std::string("stdin") : std::filesystem::path(path).stem().string();
   for (size_t i = 0; i < s.nmaterials; ++i) {
     const crackkit_assimp_material& a = s.materials[i];
     Material m;  // Assimp's invented default material (name "") stays crackkit's default
@@ -84,10 +87,28 @@ std::vector<NamedMesh> read_assimp(const std::string& path, const std::string& b
       m.name = a.name;
       for (int c = 0; c < 4; ++c) m.base_color[c] = a.base_color[c];
       m.base_color_texture = a.texture;
-      // A texture path is relative to the file's folder; "*N" names an image
-      // the file embeds, which is not kept (the material keeps its colour).
-      if (!m.base_color_texture.empty() && m.base_color_texture[0] == '*') m.base_color_texture.clear();
-      if (!m.base_color_texture.empty()) {
+      std::string mime;
+      if (a.image_size > 0) {
+        std::string image(reinterpret_cast<const char*>(a.image), a.image_size);
+        mime = image_mime(image);
+        // An embedded PNG or JPEG travels with the material (written into a
+        // GLB, beside a .gltf or .obj); another format keeps only the colour.
+        if (!mime.empty()) {
+          auto& shared = images[image];
+          if (!shared) shared = std::make_shared<const TextureImage>(TextureImage{mime, std::move(image)});
+          m.base_color_image = shared;
+        }
+      }
+      if (m.base_color_image) {
+        // Named as the file names it, else "<input stem>_image<N>.png|jpg".
+        std::string name = m.base_color_texture;
+        if (name.empty() || name[0] == '*')
+          name = stem + "_image" + (name.empty() ? std::to_string(i) : name.substr(1)) +
+                 (mime == "image/jpeg" ? ".jpg" : ".png");
+        m.base_color_texture = std::filesystem::path(name).filename().string();
+      } else if (!m.base_color_texture.empty() && m.base_color_texture[0] == '*') {
+        m.base_color_texture.clear();  // embedded in a form not kept: the colour stays
+      } else if (!m.base_color_texture.empty()) {
         const std::filesystem::path dir = path == "-" ? std::filesystem::path(".") : std::filesystem::path(path).parent_path();
         m.base_color_texture_file = (dir / m.base_color_texture).lexically_normal().string();
       }

@@ -11,7 +11,7 @@ extern "C" {
 #endif
 
 /* Bumped whenever a struct or a signature below changes. */
-#define CRACKKIT_ASSIMP_ABI 1
+#define CRACKKIT_ASSIMP_ABI 2
 
 enum { CRACKKIT_ASSIMP_OK = 0, CRACKKIT_ASSIMP_CANNOT_READ = 1 };
 /* A texture's wrap, as crackkit::UvWrap orders it. */
@@ -20,8 +20,15 @@ enum { CRACKKIT_ASSIMP_REPEAT = 0, CRACKKIT_ASSIMP_MIRRORED_REPEAT = 1, CRACKKIT
 typedef struct crackkit_assimp_material {
   const char* name;     /* "" for Assimp's own default material (the file has none) */
   double base_color[4]; /* as the file gives it, alpha = opacity */
-  const char* texture;  /* base colour (else diffuse) texture path as the file gives it, "" if none */
+  const char* texture;  /* base colour (else diffuse) texture path as the file gives it ("*N": embedded, or the
+                           name the file gives the embedded image), "" if none */
   int wrap_u, wrap_v;
+  /* The texture's image when the file embeds it (FBX Content, "*N"): the
+     encoded file's bytes and Assimp's format hint ("png", "jpg", ...);
+     image_size 0 when not embedded or embedded as raw texels (not kept). */
+  const unsigned char* image;
+  size_t image_size;
+  const char* image_format;
 } crackkit_assimp_material;
 
 /* One scene node that holds meshes: its meshes' triangles, the node's world

@@ -1,7 +1,8 @@
 # Textured targets keep their textures in every output (docs/formats.md,
 # "Textures in mesh outputs"): an OBJ+MTL with map_Kd, a GLB with an embedded
 # image and a clamp/mirrored sampler, a .gltf with a data: URI, all made here
-# (make_inputs.py), fractured to .glb, .gltf and .obj in another folder. The
+# (make_inputs.py), and an FBX that embeds the image, fractured to .glb,
+# .gltf and .obj in another folder. The
 # Khronos validator reports 0 errors on every glTF output; the GLB embeds the
 # image (bufferView, no URI) and stays valid once moved; the .gltf's and
 # .mtl's references resolve from the output's folder to the same bytes; the
@@ -42,9 +43,16 @@ frac in/bmp.obj out/b.obj
 # A texture that cannot be found: a warning naming it, the output without an image.
 frac in/missing.obj out/m.glb
 frac in/missing.obj out/m.obj
+# An FBX that embeds its texture (Assimp's own binary export of the GLB, its
+# null records put back: see fracture_assimp): the image travels on.
+mkdir fbx_out
+assimp export emb/box.glb emb/exported.fbx -ffbx >/dev/null 2>&1 || echo "assimp export -ffbx failed"
+python3 "$SRC/tests/cli/fracture_assimp/in/fbx_null_records.py" emb/exported.fbx emb/box.fbx || echo "fbx_null_records failed"
+frac emb/box.fbx fbx_out/f.glb
+frac emb/box.fbx fbx_out/f.gltf
 sed "s|$PWD/||" warnings.txt
 node "$SRC/tests/gltf/validate.js" moved/p.glb out/p.gltf moved/g.glb emb_out/g.gltf emb_out/d.glb emb_out/d.gltf \
-  in/beside.gltf clash/p.gltf out/m.glb out/j.glb out/b.glb
+  in/beside.gltf clash/p.gltf out/m.glb out/j.glb out/b.glb fbx_out/f.glb fbx_out/f.gltf
 python3 - <<'PY'
 import json, os, struct
 def load(path):
@@ -84,6 +92,8 @@ check("clash/p.gltf", "gltf where checker.png is another file")
 check("out/m.glb", "missing texture -> glb")
 check("out/j.glb", "jpeg -> glb", open("in/tex/photo.jpg", "rb").read())
 check("out/b.glb", "bmp -> glb")
+check("fbx_out/f.glb", "fbx, embedded -> glb")
+check("fbx_out/f.gltf", "fbx, embedded -> gltf")
 for mtl, t in (("out/p.mtl", "checker.png"), ("emb_out/g.mtl", "checker.png"), ("out/m.mtl", ""), ("out/b.mtl", "photo.bmp")):
     tex = t and open("in/tex/" + t, "rb").read()
     maps = [l.split()[1] for l in open(mtl) if l.startswith("map_Kd")]
@@ -94,4 +104,5 @@ j, _ = load("out/m.glb")
 print("missing texture keeps the colour:", [m["pbrMetallicRoughness"]["baseColorFactor"] for m in j["materials"]][0])
 print("files in out/:", sorted(os.listdir("out")))
 print("files in emb_out/:", sorted(os.listdir("emb_out")))
+print("files in fbx_out/:", sorted(os.listdir("fbx_out")))
 PY
