@@ -61,3 +61,9 @@ pvar("pat_no_obj.json", lambda d: d.update(obj="missing.obj"))
 pvar("pat_extra_volume.json", lambda d: d["volumes"].append(dict(d["volumes"][0], id=99)))
 pvar("pat_nan.json", lambda d: d.update(depth=None))
 P
+# An ASCII FBX that embeds its texture, as Assimp itself exports it: Assimp
+# 5.2.5's importer frees twice and aborts on it; a corrupt binary FBX.
+python3 "$SRC/tests/cli/fracture_textures/make_inputs.py" "$SRC/data/meshes/box.obj" >/dev/null
+assimp export emb/box.glb crashes_assimp.fbx -ffbxa >/dev/null
+head -c 2000 crashes_assimp.fbx > truncated.fbx
+rm -rf emb in
