@@ -47,6 +47,7 @@ class OutputTextures {
   struct Source {
     std::shared_ptr<const TextureImage> image;  // null: not readable (warned)
     std::string file;                           // "" for an embedded image
+    bool converted = false;                     // decoded and written as PNG (glTF cannot carry its format)
   };
   const Source& source(const Material& m);
   std::string place_copy(const std::string& name, const TextureImage& image, const std::string& from);

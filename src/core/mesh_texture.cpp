@@ -4,12 +4,15 @@
 // relative to the output's folder), then embedded (GLB) or referenced
 // relative to the output (.gltf, .mtl), copied into the output's folder when
 // it is not already in it or below it. Never overwrites a different file.
+#include <climits>
 #include <filesystem>
+#include <memory>
 #include <iostream>
 
 #include "crackkit/error.hpp"
 #include "crackkit/files.hpp"
 #include "mesh_detail.hpp"
+#include "stb_io.hpp"
 
 namespace fs = std::filesystem;
 
@@ -76,6 +79,20 @@ std::string safe_file_name(const std::string& given, const std::string& mime) {
   return out;
 }
 
+// The image glTF cannot carry (BMP, TGA, PSD, GIF, ...: what stb_image
+// decodes) as a PNG of the same 8-bit pixels; null when it cannot be decoded.
+std::shared_ptr<const TextureImage> as_png(const std::string& bytes) {
+  if (bytes.size() > INT_MAX) return nullptr;
+  int w = 0, h = 0, comp = 0;
+  std::unique_ptr<unsigned char, void (*)(void*)> px(
+      stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()), static_cast<int>(bytes.size()), &w,
+                            &h, &comp, 0),
+      stbi_image_free);
+  std::string png;
+  if (!px || !stb_io::encode("texture.png", w, h, comp, px.get(), &png)) return nullptr;
+  return std::make_shared<const TextureImage>(TextureImage{"image/png", std::move(png)});
+}
+
 }  // namespace
 
 OutputTextures::OutputTextures(const std::string& output_path, const MeshWriteOptions& options, bool gltf)
@@ -105,10 +122,11 @@ const OutputTextures::Source& OutputTextures::source(const Material& m) {
   if (key.rfind("embedded:", 0) == 0) {
     s.image = m.base_color_image;
     if (gltf_ && image_mime(s.image->bytes).empty()) {  // by its bytes, whatever the input said
-      warn(what + m.base_color_texture + " (embedded, " +
-           (s.image->mime_type.empty() ? "unknown type" : s.image->mime_type) +
-           ") is neither PNG nor JPEG, which glTF cannot carry: written without it");
-      s.image = nullptr;
+      const std::string type = s.image->mime_type.empty() ? "unknown type" : s.image->mime_type;
+      s.image = as_png(s.image->bytes);
+      s.converted = s.image != nullptr;
+      warn(what + m.base_color_texture + " (embedded, " + type + ") is neither PNG nor JPEG, which glTF cannot carry: " +
+           (s.converted ? "written as PNG" : "it cannot be decoded either, written without it"));
     }
   } else {
     s.file = key.substr(5);
@@ -127,7 +145,10 @@ const OutputTextures::Source& OutputTextures::source(const Material& m) {
     } else {
       std::string mime = image_mime(bytes);
       if (gltf_ && mime.empty()) {
-        warn(what + s.file + " is neither PNG nor JPEG, which glTF cannot carry: written without it");
+        s.image = as_png(bytes);
+        s.converted = s.image != nullptr;
+        warn(what + s.file + " is neither PNG nor JPEG, which glTF cannot carry: " +
+             (s.converted ? "written as PNG" : "it cannot be decoded either, written without it"));
       } else {
         s.image = std::make_shared<const TextureImage>(TextureImage{mime, std::move(bytes)});
       }
@@ -179,7 +200,7 @@ std::string OutputTextures::reference(const Material& m) {
   auto it = references_.find(key);
   if (it != references_.end()) return it->second;
   std::string ref;
-  if (!s.file.empty()) {
+  if (!s.file.empty() && !s.converted) {
     // Already in the output's folder (or below it): referenced where it is.
     std::error_code ec;
     fs::path src = fs::weakly_canonical(fs::absolute(s.file, ec), ec);
@@ -192,6 +213,7 @@ std::string OutputTextures::reference(const Material& m) {
   }
   if (ref.empty()) {
     std::string given = s.file.empty() ? m.base_color_texture : s.file;
+    if (s.converted) given = fs::path(given).replace_extension(".png").string();
     ref = place_copy(safe_file_name(given, s.image->mime_type), *s.image, s.file.empty() ? given + " (embedded)" : s.file);
   }
   references_.emplace(key, ref);

@@ -31,15 +31,18 @@ frac in/box.obj in/beside.gltf
 mkdir clash && printf 'not the texture' >clash/checker.png
 frac in/box.obj clash/p.gltf
 cat clash/checker.png; echo
-# A JPEG (crackkit's own image writer) is embedded as image/jpeg; a BMP, which
-# glTF cannot hold, is a warning for a GLB and kept by an OBJ.
-for t in jpg bmp; do
+# A JPEG (crackkit's own image writer) is embedded as image/jpeg; a BMP or a
+# TGA, which glTF cannot hold, is written as a PNG of the same pixels into a
+# GLB and beside a .gltf (with a warning), and kept as it is by an OBJ.
+for t in jpg bmp tga; do
   crackgrow in/tex/checker.png --grid 9x9 -o grow.json --debug-png in/tex/photo.$t -q || echo "crackgrow $t failed"
   sed "s|tex/checker.png|tex/photo.$t|" in/box.mtl >in/$t.mtl && sed "s|mtllib box.mtl|mtllib $t.mtl|" in/box.obj >in/$t.obj
 done
 frac in/jpg.obj out/j.glb
 frac in/bmp.obj out/b.glb
+frac in/bmp.obj out/b.gltf
 frac in/bmp.obj out/b.obj
+frac in/tga.obj out/t.glb
 # A texture that cannot be found: a warning naming it, the output without an image.
 frac in/missing.obj out/m.glb
 frac in/missing.obj out/m.obj
@@ -52,7 +55,7 @@ frac emb/box.fbx fbx_out/f.glb
 frac emb/box.fbx fbx_out/f.gltf
 sed "s|$PWD/||" warnings.txt
 node "$SRC/tests/gltf/validate.js" moved/p.glb out/p.gltf moved/g.glb emb_out/g.gltf emb_out/d.glb emb_out/d.gltf \
-  in/beside.gltf clash/p.gltf out/m.glb out/j.glb out/b.glb fbx_out/f.glb fbx_out/f.gltf
+  in/beside.gltf clash/p.gltf out/m.glb out/j.glb out/b.glb out/b.gltf out/t.glb fbx_out/f.glb fbx_out/f.gltf
 python3 - <<'PY'
 import json, os, struct
 def load(path):
@@ -91,7 +94,48 @@ check("in/beside.gltf", "gltf beside its input")
 check("clash/p.gltf", "gltf where checker.png is another file")
 check("out/m.glb", "missing texture -> glb")
 check("out/j.glb", "jpeg -> glb", open("in/tex/photo.jpg", "rb").read())
-check("out/b.glb", "bmp -> glb")
+check("out/b.glb", "bmp -> glb (as PNG)")
+import zlib
+def png_pixels(b):  # 8-bit, non-interlaced RGB/RGBA, as rows of bytes
+    at, idat, w = 8, b"", 0
+    while at < len(b):
+        n, kind = struct.unpack(">I4s", b[at:at + 8])
+        if kind == b"IHDR":
+            w, h, depth, colour = struct.unpack(">IIBB", b[at + 8:at + 18])
+        if kind == b"IDAT":
+            idat += b[at + 8:at + 8 + n]
+        at += 12 + n
+    bpp = {2: 3, 6: 4}[colour]
+    raw, rows, prev = zlib.decompress(idat), [], bytearray(w * bpp)
+    for y in range(h):
+        f, line = raw[y * (w * bpp + 1)], bytearray(raw[y * (w * bpp + 1) + 1:(y + 1) * (w * bpp + 1)])
+        for i in range(len(line)):
+            a = line[i - bpp] if i >= bpp else 0
+            c = prev[i - bpp] if i >= bpp else 0
+            p = a + prev[i] - c
+            pred = [0, a, prev[i], (a + prev[i]) // 2,
+                    a if abs(p - a) <= abs(p - prev[i]) and abs(p - a) <= abs(p - c) else prev[i] if abs(p - prev[i]) <= abs(p - c) else c][f]
+            line[i] = (line[i] + pred) & 255
+        rows.append(bytes(line)); prev = line
+    return w, h, rows
+def bmp_pixels(b):  # 24-bit, bottom-up, BGR rows padded to 4 bytes
+    off, w, h = struct.unpack("<I", b[10:14])[0], *struct.unpack("<ii", b[18:26])
+    stride = (w * 3 + 3) & ~3
+    rows = [bytes(x for px in range(w) for x in b[off + y * stride + 3 * px:off + y * stride + 3 * px + 3][::-1])
+            for y in range(h)]
+    return w, h, rows[::-1]
+bmp = bmp_pixels(open("in/tex/photo.bmp", "rb").read())
+j, binchunk = load("out/b.glb")
+v = j["bufferViews"][j["images"][0]["bufferView"]]
+print("bmp -> glb: the PNG has the BMP's pixels:",
+      png_pixels(binchunk[v["byteOffset"]:v["byteOffset"] + v["byteLength"]]) == bmp)
+jg, _ = load("out/b.gltf")
+print("bmp -> gltf:", jg["images"][0]["uri"], "has the BMP's pixels:",
+      png_pixels(open("out/" + jg["images"][0]["uri"], "rb").read()) == bmp)
+jt, bt = load("out/t.glb")
+v = jt["bufferViews"][jt["images"][0]["bufferView"]]
+print("tga -> glb:", jt["images"][0]["mimeType"], "the same picture's pixels:",
+      png_pixels(bt[v["byteOffset"]:v["byteOffset"] + v["byteLength"]]) == bmp)
 check("fbx_out/f.glb", "fbx, embedded -> glb")
 check("fbx_out/f.gltf", "fbx, embedded -> gltf")
 for mtl, t in (("out/p.mtl", "checker.png"), ("emb_out/g.mtl", "checker.png"), ("out/m.mtl", ""), ("out/b.mtl", "photo.bmp")):
