@@ -2,6 +2,7 @@
 // The formats themselves: mesh_obj.cpp, mesh_openmesh.cpp, mesh_gltf.cpp,
 // mesh_assimp.cpp (FBX, COLLADA, DirectX .x, 3DS through the Assimp module).
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include "crackkit/error.hpp"
@@ -207,11 +208,23 @@ void write_meshes(const std::string& path, const std::vector<NamedMesh>& parts, 
     for (const Vec3& v : m.positions)
       if (!finite(v + p.translation)) fail_input(display_name(path), what + ": non-finite coordinate");
   }
-  if (ext == "gltf" || ext == "glb") {
-    detail::write_gltf(path, parts, options, ext == "glb");
-  } else {
-    detail::write_obj(path, parts, options);  // "-" writes OBJ to stdout
+  // The texture copies this write makes are its outputs too: gone again if
+  // it fails, and told to a caller that may remove its outputs later.
+  std::vector<std::string> created;
+  MeshWriteOptions opts = options;
+  opts.created = &created;
+  try {
+    if (ext == "gltf" || ext == "glb") {
+      detail::write_gltf(path, parts, opts, ext == "glb");
+    } else {
+      detail::write_obj(path, parts, opts);  // "-" writes OBJ to stdout
+    }
+  } catch (...) {
+    std::error_code ec;
+    for (const std::string& f : created) std::filesystem::remove(f, ec);
+    throw;
   }
+  if (options.created) options.created->insert(options.created->end(), created.begin(), created.end());
 }
 
 }  // namespace crackkit

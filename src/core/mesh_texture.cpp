@@ -171,6 +171,7 @@ std::string OutputTextures::place_copy(const std::string& name, const TextureIma
     std::error_code ec;
     if (!fs::exists(target, ec)) {
       write_file_atomic(target.string(), image.bytes);
+      if (options_.created) options_.created->push_back(target.string());
     } else {
       bool same = false;
       if (fs::is_regular_file(target, ec)) {

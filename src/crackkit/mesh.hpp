@@ -123,6 +123,10 @@ struct MeshWriteOptions {
   // Receives each warning (one line, no "warning:" prefix); null: they go to
   // stderr as "warning: ..." lines.
   std::function<void(const std::string&)> warn;
+  // When set, receives the paths of the files the write created beside the
+  // output (texture copies), so that a caller whose later step fails can
+  // remove them with its output. (A failed write removes them itself.)
+  std::vector<std::string>* created = nullptr;
 };
 void write_meshes(const std::string& path, const std::vector<NamedMesh>& parts, const MeshWriteOptions& options);
 

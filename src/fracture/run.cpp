@@ -347,7 +347,8 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
   if (!job.manifest.empty()) header.push_back("manifest: " + relative_to(job.manifest, job.output));
   std::string manifest_text = dump_canonical(manifest);
   // Outputs: pieces, then manifest, then picture; a later failure removes the earlier ones.
-  write_meshes(job.output, pieces_to_named_meshes(result), MeshWriteOptions{header, warn});  // texture warnings too
+  std::vector<std::string> beside;  // texture copies the write made
+  write_meshes(job.output, pieces_to_named_meshes(result), MeshWriteOptions{header, warn, &beside});  // texture warnings too
   try {
     if (!job.manifest.empty()) write_file_atomic(job.manifest, manifest_text);
     if (!job.debug_png.empty()) draw_pieces(result, first_pl, job.options.interior_material, job.debug_png);
@@ -356,6 +357,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
     fs::remove(job.output, ec);
     if (ext == "obj") fs::remove(fs::path(job.output).replace_extension(".mtl"), ec);
     if (!job.manifest.empty()) fs::remove(job.manifest, ec);
+    for (const std::string& f : beside) fs::remove(f, ec);
     throw;
   }
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "crackkit/error.hpp"
 #include "crackkit/files.hpp"
 #include "crackkit/mesh.hpp"
 
@@ -109,7 +110,8 @@ TEST(MeshTexture, ReferencesAndCopies) {
 }
 
 // A texture that cannot be read: one warning naming it, the material written
-// without it (colour kept); a non-PNG/JPEG image is dropped from glTF only.
+// without it (colour kept); an image neither PNG nor JPEG that cannot be
+// decoded either is dropped from glTF only.
 TEST(MeshTexture, MissingAndUnsupportedAreWarnings) {
   Mesh m = textured("gone.png", scratch("in/gone.png").string());
   m.materials[0].base_color = {0.1, 0.2, 0.3, 1};
@@ -133,6 +135,24 @@ TEST(MeshTexture, MissingAndUnsupportedAreWarnings) {
   write_meshes(scratch("out/b.obj").string(), {NamedMesh{"t", b, Json::object(), {}}}, w.options());
   EXPECT_TRUE(w.list.empty());
   EXPECT_NE(read_file(scratch("out/b.mtl").string()).find("map_Kd pic.bmp\n"), std::string::npos);
+}
+
+// A write that fails after it copied a texture (the .gltf's own path is a
+// directory) leaves no copy behind; one that succeeds tells the caller which
+// files it created beside the output.
+TEST(MeshTexture, FailedWriteLeavesNoCopies) {
+  std::ofstream(scratch("in/wall.png"), std::ios::binary) << kPng;
+  Mesh m = textured("wall.png", scratch("in/wall.png").string());
+  fs::create_directories(scratch("out/fails/p.gltf"));
+  Warnings w;
+  EXPECT_THROW(write_meshes(scratch("out/fails/p.gltf").string(), {NamedMesh{"t", m, Json::object(), {}}}, w.options()),
+               Error);
+  EXPECT_FALSE(fs::exists(scratch("out/fails/wall.png")));
+  std::vector<std::string> created;
+  MeshWriteOptions o = w.options();
+  o.created = &created;
+  write_meshes(scratch("out/fails/q.gltf").string(), {NamedMesh{"t", m, Json::object(), {}}}, o);
+  EXPECT_EQ(created, std::vector<std::string>{scratch("out/fails/wall.png").string()});
 }
 
 // An untextured mesh has no images, textures or samplers.
