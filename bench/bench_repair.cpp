@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   const int reps = 5;
   std::printf("repair_mesh (in place, on a copy each run; median of %d)\n", reps);
-  std::printf("%-34s %10s %10s\n", "target", "triangles", "ms");
+  std::printf("%-34s %10s %10s\n", "mesh", "triangles", "ms");
   for (int f : {32, 61}) {
     Mesh clean = bench_meshes::geodesic_sphere(f);
     double t = median_ms(reps, [&] {
@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
   std::printf("\nself-intersection check (median of %d): crackkit's grid, 1 and 2 threads, and CGAL's "
               "PMP::does_self_intersect\n",
               reps);
-  std::printf("%-34s %10s %8s %10s %10s %10s %8s\n", "target", "triangles", "answer", "grid_1t", "grid_2t", "cgal",
+  std::printf("%-34s %10s %8s %10s %10s %10s %8s\n", "mesh", "triangles", "answer", "grid_1t", "grid_2t", "cgal",
               "cgal/1t");
   auto check_row = [&](const char* what, const GeoMesh& g) {
     bool a = false, b = false;
@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
 
   std::printf("\nresolution of a self-intersecting target, as fracture does it (CGAL's autorefinement, the snap, "
               "repair and check; one run each)\n");
-  std::printf("%-34s %10s %10s %12s %12s\n", "target", "triangles", "ms", "resolved_tris", "volume");
+  std::printf("%-34s %10s %10s %12s %12s\n", "mesh", "triangles", "ms", "resolved_tris", "volume");
   auto resolve_row = [&](const char* what, const Mesh& target) {
     // A fracture with a pattern far away: the cut misses, so the time is the
     // preparation, the check and the resolution.

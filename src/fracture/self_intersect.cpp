@@ -26,6 +26,7 @@
 #include <cmath>
 
 #include "crackkit/fracture_split.hpp"
+#include "crackkit/geometry.hpp"
 #include "crackkit/parallel.hpp"
 
 namespace crackkit::fracture_detail {
@@ -96,6 +97,67 @@ bool faces_intersect(const GeoMesh& g, const std::array<uint32_t, 3>& ta, const 
   return CGAL::do_intersect(K::Triangle_3(a0, a1, a2), K::Triangle_3(b0, b1, b2));
 }
 
+// Per vertex: whether its star (the triangles around it) projects one to one
+// onto a coordinate plane, each triangle positively, winding once around the
+// vertex. Such a star is the graph of a function over a fan that tiles a
+// disc, so two of its triangles meet only at the vertex or along the edge
+// they share, and CGAL's tests for that pair are false: the pair loop skips
+// the pairs that share a vertex whose star is flat (most pairs whose boxes
+// meet are neighbours around a vertex). Exact: the projection drops one
+// coordinate (no rounding), orientations are CGAL's exact 2D predicate, and
+// the winding counts the link edges that cross the vertex's line upwards
+// (half open, compared as doubles), each to its right since every triangle
+// is positive.
+std::vector<char> flat_stars(const GeoMesh& g) {
+  const size_t nv = g.points.size();
+  std::vector<uint32_t> first(nv + 1, 0), star;
+  for (const auto& t : g.tris)
+    for (uint32_t v : t) ++first[v + 1];
+  for (size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
+  star.resize(first.back());
+  {
+    std::vector<uint32_t> fill(first.begin(), first.end() - 1);
+    for (uint32_t t = 0; t < g.tris.size(); ++t)
+      for (uint32_t v : g.tris[t]) star[fill[v]++] = t;
+  }
+  std::vector<char> flat(nv, 0);
+  using P2 = K::Point_2;
+  for (uint32_t v = 0; v < nv; ++v) {
+    if (first[v + 1] - first[v] < 3) continue;
+    // The axis dropped: the largest component of the star's normal.
+    Vec3 n{0, 0, 0};
+    for (uint32_t i = first[v]; i < first[v + 1]; ++i) {
+      const auto& t = g.tris[star[i]];
+      n = n + cross(g.points[t[1]] - g.points[t[0]], g.points[t[2]] - g.points[t[0]]);
+    }
+    const int k = std::fabs(n.x) >= std::fabs(n.y) && std::fabs(n.x) >= std::fabs(n.z) ? 0
+                  : std::fabs(n.y) >= std::fabs(n.z)                                   ? 1
+                                                                                       : 2;
+    if (n[k] == 0) continue;
+    // (k+1, k+2) keeps the orientation: a triangle's projected turn is the
+    // sign of its normal's k-th component.
+    const int u = (k + 1) % 3, w = (k + 2) % 3;
+    const bool up = n[k] > 0;
+    const CGAL::Orientation want = up ? CGAL::LEFT_TURN : CGAL::RIGHT_TURN;
+    const Vec3& pv = g.points[v];
+    const P2 c(pv[u], pv[w]);
+    bool ok = true;
+    int winding = 0;
+    for (uint32_t i = first[v]; i < first[v + 1] && ok; ++i) {
+      const auto& t = g.tris[star[i]];
+      const int at = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+      const Vec3 &a = g.points[t[(at + 1) % 3]], &b = g.points[t[(at + 2) % 3]];
+      ok = CGAL::orientation(c, P2(a[u], a[w]), P2(b[u], b[w])) == want;
+      // The link edge a -> b crosses the vertex's line in the direction that
+      // makes the triangle positive (mirrored when the star faces down).
+      const double av = up ? a[w] : -a[w], bv = up ? b[w] : -b[w], cv = up ? pv[w] : -pv[w];
+      winding += av <= cv && cv < bv ? 1 : 0;
+    }
+    flat[v] = ok && winding == 1;
+  }
+  return flat;
+}
+
 }  // namespace
 
 bool self_intersects(const GeoMesh& g, unsigned threads) {
@@ -123,6 +185,8 @@ bool self_intersects(const GeoMesh& g, unsigned threads) {
     const Vec3 &a = g.points[tr[0]], &b = g.points[tr[1]], &c = g.points[tr[2]];
     if (CGAL::collinear(P(a.x, a.y, a.z), P(b.x, b.y, b.z), P(c.x, c.y, c.z))) return true;
   }
+
+  const std::vector<char> flat = flat_stars(g);
 
   // Cells twice the median triangle's extent, at most about 4 per triangle
   // (a mesh of a few huge and many tiny triangles gets coarser cells, not a
@@ -208,7 +272,11 @@ bool self_intersects(const GeoMesh& g, unsigned threads) {
                                 (bb.hi[1] >= ba.lo[1]) & (ba.hi[2] >= bb.lo[2]) & (bb.hi[2] >= ba.lo[2]) &
                                 (std::max(la[0], lb[0]) == x) & (std::max(la[1], lb[1]) == y) &
                                 (std::max(la[2], lb[2]) == z);
-              if (test && faces_intersect(g, stri[a], stri[b])) found = true;
+              if (!test) continue;
+              const auto &ta = stri[a], &tb = stri[b];
+              bool in_a_flat_star = false;  // neighbours around a flat star's vertex: no intersection
+              for (uint32_t x : ta) in_a_flat_star |= flat[x] && (x == tb[0] || x == tb[1] || x == tb[2]);
+              if (!in_a_flat_star && faces_intersect(g, ta, tb)) found = true;
             }
           }
     }
