@@ -140,6 +140,18 @@ TEST(SelfIntersect, RandomPerturbationsAgreeWithCgal) {
   }
   EXPECT_GT(intersecting, 5);
   EXPECT_GT(clean, 5);
+  // Finer spheres (5k triangles, edges ~0.05) with 40 vertices moved by up to
+  // ~0.5 and ~2 edge lengths: stars folded here and there among flat ones.
+  for (int k = 0; k < 20; ++k) {
+    GeoMesh g = welded(fixtures::icosphere(4));
+    const double amount = k < 10 ? 0.025 : 0.1;
+    for (int m = 0; m < 40; ++m) {
+      uint32_t v = rng.below(static_cast<uint32_t>(g.points.size()));
+      g.points[v] = g.points[v] + Vec3{rng.uniform(-amount, amount), rng.uniform(-amount, amount),
+                                       rng.uniform(-amount, amount)};
+    }
+    EXPECT_EQ(self_intersects(g, 1), self_intersects_cgal(g)) << "fine case " << k;
+  }
 }
 
 TEST(SelfIntersect, AwayFromTheCracksCutAsTheSolid) {
