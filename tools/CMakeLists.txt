@@ -1,4 +1,4 @@
-# One binary per stage; each main.cpp is thin (DESIGN.md §3.1).
+# One binary per stage; each main.cpp is thin (README.md, "The tools").
 function(crackkit_tool name)
   add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}/main.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN})

@@ -1,7 +1,7 @@
-// crackmesh: cells lofted into closed crack volumes (DESIGN.md §5: "a volume
-// is the loft of one cell through the layers, its walls are triangle strips
-// between corresponding edges (resampled by arc length), and its two ends are
-// the cell triangulated by constrained Delaunay").
+// crackmesh: cells lofted into closed crack volumes (docs/crackmesh.md): a
+// volume is the loft of one cell through the layers, its walls are triangle
+// strips between corresponding edges (resampled by arc length), and its two
+// ends are the cell triangulated by constrained Delaunay.
 //
 // Why walls are built per chain, not per volume: the report's figure 6.13
 // error came from a gap between neighbouring volumes. A chain's wall is

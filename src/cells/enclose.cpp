@@ -1,5 +1,5 @@
 // crackenclose: from crack paths to a closed planar straight-line graph per
-// layer (report §4.3.3.1; DESIGN.md §4 "enclose").
+// layer (report §4.3.3.1; docs/crackenclose.md).
 //
 // Every crack is cut at its topology nodes (its ends and every node where
 // another crack starts or ends on it) into pieces; a piece is one chain of the

@@ -1,6 +1,7 @@
 // crackvolumize: every bounded face of each layer's arrangement becomes a cell
-// (DESIGN.md §4: "the cells of that graph, every one, always: an exact 2D
-// arrangement, not a hand-written tracer"). The arrangement itself is CGAL's
+// (docs/crackvolumize.md): the cells of that graph, every one, always, from
+// an exact 2D arrangement rather than a hand-written tracer. The arrangement
+// itself is CGAL's
 // (src/cells/arrangement.cpp); here its faces are read into cells:
 //  - edges with the same face on both sides are dangling (cracks that end
 //    inside a cell, or bridges to a hole): listed, not part of any ring;

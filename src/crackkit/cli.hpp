@@ -1,4 +1,4 @@
-// The common command line of every tool (DESIGN.md §3.1-3.3, 3.7, 3.9), on CLI11.
+// The common command line of every tool (README.md, "The tools" and "Exit codes"), on CLI11.
 //
 //   int main(int argc, char** argv) {
 //     crackkit::Tool tool("crackgrow", "Grows a crack pattern on a grid.");

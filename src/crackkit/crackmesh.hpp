@@ -1,5 +1,5 @@
 // crackmesh: every cell lofted through the layers into one closed crack
-// volume (DESIGN.md §4-5), written as a pattern OBJ (one `o volume_<id>` per
+// volume (docs/formats.md, "Contracts between stages"), written as a pattern OBJ (one `o volume_<id>` per
 // volume, pattern space) plus PATTERN.json; and the crack library
 // (library.json) over many patterns. Formats: docs/format-cells.md.
 #pragma once

@@ -1,4 +1,4 @@
-// Errors that carry an exit code and the file they are about (DESIGN.md §3.2-3.3).
+// Errors that carry an exit code and the file they are about (README.md, "Exit codes").
 #pragma once
 #include <stdexcept>
 #include <string>

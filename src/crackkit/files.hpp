@@ -1,4 +1,4 @@
-// File input and atomic output (DESIGN.md §3.3-3.4): "-" is stdin/stdout, named
+// File input and atomic output (README.md, "Exit codes"): "-" is stdin/stdout, named
 // "<stdin>"/"<stdout>" in messages; a target is never left half-written.
 #pragma once
 #include <string>

@@ -1,5 +1,5 @@
 // Fracture: break a triangle mesh into sealed pieces with a crack pattern placed
-// at an impact point (report §4.4-4.5, DESIGN.md §4 "fracture"). This is the
+// at an impact point (report §4.4-4.5, docs/fracture.md). This is the
 // library the `fracture` tool and crackview (in-process, live) both call.
 //
 // Typical in-process use (what crackview does on "Crack"):

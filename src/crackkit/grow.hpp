@@ -1,5 +1,5 @@
 // crackgrow: texture-guided crack growth on a node grid (report §3.2-3.4, §5.2;
-// DESIGN.md §4). Formats: docs/format-grow.md.
+// docs/formats.md, "Contracts between stages"). Formats: docs/format-grow.md.
 //
 // Grid node [i, j] is column i, row j; node [0,0] samples the texture's top-left
 // pixel and [W-1,H-1] its bottom-right one. Texture value s in [0,1]: 1 (white)

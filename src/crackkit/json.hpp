@@ -1,4 +1,4 @@
-// Canonical JSON out, checked JSON in (DESIGN.md §3.5-3.6).
+// Canonical JSON out, checked JSON in (docs/formats.md).
 //
 // Output is byte-stable: keys sorted (nlohmann::json keeps them in a std::map),
 // doubles in the shortest form that round-trips (std::to_chars), integers as

@@ -1,4 +1,4 @@
-// cracklayer: the crack pattern through depth (report §3.3.1, §3.4.1; DESIGN.md §5).
+// cracklayer: the crack pattern through depth (report §3.3.1, §3.4.1; docs/cracklayer.md).
 //
 // Layer 0 is the grown pattern. Layer k re-routes every crack edge between two
 // topology nodes (a crack's ends, and every node where another crack starts or

@@ -1,4 +1,4 @@
-// The project's own seeded RNG (DESIGN.md §3.5): PCG32 (O'Neill 2014, pcg32_random_r),
+// The project's own seeded RNG (README.md, "Determinism"): PCG32 (O'Neill 2014, pcg32_random_r),
 // because std:: distributions differ between library versions and outputs must not.
 #pragma once
 #include <cstdint>

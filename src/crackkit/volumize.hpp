@@ -1,6 +1,6 @@
 // crackvolumize: the cells (faces) of each layer's PSLG, every one, from an
-// exact CGAL 2D arrangement (DESIGN.md §4), with the same cell ids in every
-// layer so crackmesh can loft them. Format crackkit.cells: docs/format-cells.md.
+// exact CGAL 2D arrangement (docs/formats.md, "Contracts between stages"),
+// with the same cell ids in every layer so crackmesh can loft them. Format crackkit.cells: docs/format-cells.md.
 #pragma once
 #include <array>
 #include <string>

@@ -1,4 +1,4 @@
-// The pattern through depth (report §3.3.1/§3.4.1, DESIGN.md §5): the topology
+// The pattern through depth (report §3.3.1/§3.4.1, docs/cracklayer.md): the topology
 // of layer 0 is kept, and every edge between two topology nodes is re-routed
 // layer by layer on that layer's mip level.
 //

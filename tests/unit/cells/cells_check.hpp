@@ -1,4 +1,4 @@
-// Invariant checks shared by the cells tests (DESIGN.md §4): planar PSLGs,
+// Invariant checks shared by the cells tests (docs/formats.md, "Contracts between stages"): planar PSLGs,
 // cells that tile the enclosed region, volumes that are closed, outward,
 // positive, sum to the slab, and share their walls exactly.
 #pragma once

@@ -1,4 +1,4 @@
-// The geometry contracts (DESIGN.md §4) on library-like entries made in the
+// The geometry contracts (docs/formats.md, "Contracts between stages") on library-like entries made in the
 // test from the bundled textures: crackgrow and cracklayer (built binaries)
 // grow and layer each pattern; enclose, volumize and loft run in-process.
 // On every entry: PSLG planar; cell areas sum to the enclosed area; every

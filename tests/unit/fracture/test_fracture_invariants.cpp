@@ -1,4 +1,4 @@
-// The fracture contract (DESIGN.md §4, issue 5) on meshes and patterns made in
+// The fracture contract (docs/formats.md, "Contracts between stages", issue 5) on meshes and patterns made in
 // code: closed pieces, conserved volume, no overlaps, source attributes kept,
 // interior material on caps only, open targets split without caps, bytes stable.
 #include <gtest/gtest.h>

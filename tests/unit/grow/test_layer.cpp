@@ -1,5 +1,5 @@
 // cracklayer: every layer keeps layer 0's planar graph (same cells), stays
-// planar, and deeper layers follow their coarser mip level (issue 3, DESIGN.md §5).
+// planar, and deeper layers follow their coarser mip level (issue 3, docs/cracklayer.md).
 #include <algorithm>
 #include <fstream>
 #include <map>
