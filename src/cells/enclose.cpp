@@ -842,28 +842,7 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
               best = j;
               break;
             }
-          if (best == 0) {
-            if (std::getenv("CRACKENCLOSE_DEBUG")) {
-              std::fprintf(stderr, "route fail at %zu/%zu: (%g,%g)->(%g,%g) first=%d last=%d\n", i, last, w[i].x, w[i].y,
-                           w[i + 1].x, w[i + 1].y, int(i == 0), int(i + 1 == last));
-              for (size_t k : ls) {
-                const Tip& ta = lb[k].tip_edges[t];
-                const Tip& tb = lb[k].tip_edges[(t + 1) % nt];
-                std::fprintf(stderr, " layer %zu: hits=%d sideA=%d sideB=%d tipA e=(%g,%g) tipB e=(%g,%g)\n", k,
-                             int(lb[k].idx->hits(w[i], w[i + 1])), int(tip_side_ok(ta, w[i + 1] - w[i], true, lb[k].arrive_dir[t])),
-                             int(tip_side_ok(tb, w[i] - w[i + 1], false)), ta.e.x, ta.e.y, tb.e.x, tb.e.y);
-                int wh = lb[k].idx->which(w[i], w[i + 1]);
-                if (wh >= 0)
-                  std::fprintf(stderr, "  blocked by segment %d (%g,%g)-(%g,%g)\n", wh, lb[k].idx->seg(wh).a.x,
-                               lb[k].idx->seg(wh).a.y, lb[k].idx->seg(wh).b.x, lb[k].idx->seg(wh).b.y);
-              }
-              for (size_t q = i > 8 ? i - 8 : 0; q < w.size() && q < i + 8; ++q) std::fprintf(stderr, "(%g,%g) ", w[q].x, w[q].y);
-              std::fprintf(stderr, "\nres:");
-              for (const Vec2& q : res) std::fprintf(stderr, " (%g,%g)", q.x, q.y);
-              std::fprintf(stderr, "\n");
-            }
-            return false;
-          }
+          if (best == 0) return false;
           res.push_back(w[best]);
           i = best;
         }

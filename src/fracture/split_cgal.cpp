@@ -53,11 +53,8 @@ using Clock = std::chrono::steady_clock;
 
 // Corefinement checks the triangles near each intersection for
 // self-intersections, so a broken target is refused instead of split into
-// garbage. CRACKKIT_FRACTURE_TRUST_INPUT=1 skips that check (benchmarks measure both).
-const bool kCheckSelfIntersections = [] {
-  const char* e = std::getenv("CRACKKIT_FRACTURE_TRUST_INPUT");
-  return !(e && e[0] == '1');
-}();
+// garbage.
+constexpr bool kCheckSelfIntersections = true;
 
 double secs(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
 
