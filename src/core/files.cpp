@@ -1,6 +1,7 @@
 #include "crackkit/files.hpp"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -54,6 +55,33 @@ std::string read_file(const std::string& path) {
   ::close(fd);
   bytes.resize(used);
   return bytes;
+}
+
+MappedFile::MappedFile(const std::string& path) {
+  if (path != "-") {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) fail_input(path, "is a directory");
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) fail_input(path, std::string("cannot open: ") + std::strerror(errno));
+    struct stat st;
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+      void* m = ::mmap(nullptr, static_cast<size_t>(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+      if (m != MAP_FAILED) {
+        map_ = m;
+        size_ = static_cast<size_t>(st.st_size);
+        view_ = std::string_view(static_cast<const char*>(m), size_);
+        ::close(fd);
+        return;
+      }
+    }
+    ::close(fd);
+  }
+  owned_ = read_file(path);
+  view_ = owned_;
+}
+
+MappedFile::~MappedFile() {
+  if (map_) ::munmap(map_, size_);
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include <map>
 #include <unordered_map>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
@@ -17,7 +18,7 @@ namespace crackkit::detail {
 // applied); the caller validates.
 // OBJ is read in chunks of about chunk_bytes over threads (the result is the
 // same for any chunking; the tests force small chunks).
-std::vector<NamedMesh> read_obj(const std::string& path, const std::string& bytes, size_t chunk_bytes = size_t{1} << 20);
+std::vector<NamedMesh> read_obj(const std::string& path, std::string_view bytes, size_t chunk_bytes = size_t{1} << 20);
 std::vector<NamedMesh> read_openmesh(const std::string& path, const std::string& bytes);  // off, ply, stl
 std::vector<NamedMesh> read_gltf(const std::string& path, const std::string& bytes, bool binary);
 std::vector<NamedMesh> read_assimp(const std::string& path, const std::string& bytes);  // fbx, dae, x, 3ds

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "crackkit/error.hpp"
 #include "crackkit/files.hpp"
@@ -89,9 +90,10 @@ void validate_mesh(const Mesh& m, const std::string& file) {
                            " out of range (" + std::to_string(m.materials.size()) + " materials)");
 }
 
-std::vector<NamedMesh> read_mesh_parts(const std::string& path) { return read_mesh_parts(path, nullptr); }
+namespace {
 
-std::vector<NamedMesh> read_mesh_parts(const std::string& path, const std::string* given) {
+// read_mesh_parts, from `given` bytes or (null) the file.
+std::vector<NamedMesh> read_parts(const std::string& path, const std::string_view* given) {
   const std::string shown = display_name(path);
   // stdin has no extension: it is read as OBJ, the one text format.
   const std::string ext = path == "-" ? std::string("obj") : extension_lower(path);
@@ -105,18 +107,20 @@ std::vector<NamedMesh> read_mesh_parts(const std::string& path, const std::strin
   }
   // Read first (also for OpenMesh and Assimp): the plain "cannot open"
   // message, and no module load for a missing file.
-  std::string read;
-  if (!given) read = read_file(path);
-  const std::string& bytes = given ? *given : read;
+  std::optional<MappedFile> file;
+  if (!given) file.emplace(path);
+  const std::string_view bytes = given ? *given : file->bytes();
+  // OBJ is parsed where the bytes are; the other readers take a string.
+  auto owned = [&] { return std::string(bytes); };
   std::vector<NamedMesh> parts;
   if (ext == "obj") {
     parts = detail::read_obj(shown, bytes);
   } else if (ext == "gltf" || ext == "glb") {
-    parts = detail::read_gltf(path, bytes, ext == "glb");
+    parts = detail::read_gltf(path, owned(), ext == "glb");
   } else if (ext == "off" || ext == "ply" || ext == "stl") {
-    parts = detail::read_openmesh(path, bytes);
+    parts = detail::read_openmesh(path, owned());
   } else {
-    parts = detail::read_assimp(path, bytes);
+    parts = detail::read_assimp(path, owned());
   }
   if (parts.empty()) fail_input(shown, "empty mesh: no triangles");
   for (auto& p : parts) {
@@ -126,6 +130,13 @@ std::vector<NamedMesh> read_mesh_parts(const std::string& path, const std::strin
     validate_mesh(p.mesh, shown);
   }
   return parts;
+}
+
+}  // namespace
+
+std::vector<NamedMesh> read_mesh_parts(const std::string& path) { return read_parts(path, nullptr); }
+std::vector<NamedMesh> read_mesh_parts(const std::string& path, std::string_view bytes) {
+  return read_parts(path, &bytes);
 }
 
 Mesh merge_parts(const std::vector<NamedMesh>& parts) {
@@ -177,7 +188,7 @@ Mesh merge_parts(const std::vector<NamedMesh>& parts) {
 }
 
 Mesh read_mesh(const std::string& path) { return merge_parts(read_mesh_parts(path)); }
-Mesh read_mesh(const std::string& path, const std::string& bytes) { return merge_parts(read_mesh_parts(path, &bytes)); }
+Mesh read_mesh(const std::string& path, std::string_view bytes) { return merge_parts(read_mesh_parts(path, bytes)); }
 
 void write_meshes(const std::string& path, const std::vector<NamedMesh>& parts,
                   const std::vector<std::string>& header_comments) {

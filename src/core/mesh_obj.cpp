@@ -146,7 +146,7 @@ struct RawFace {
 
 }  // namespace
 
-std::vector<NamedMesh> read_obj(const std::string& file, const std::string& bytes, size_t chunk_bytes) {
+std::vector<NamedMesh> read_obj(const std::string& file, std::string_view bytes, size_t chunk_bytes) {
   std::vector<Vec3> pos, nrm;
   std::vector<Vec2> uv;
   std::vector<RawFace> faces;

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "crackkit/json.hpp"
@@ -79,7 +80,7 @@ struct NamedMesh {
 // naming the file: unreadable, unknown extension, empty mesh, no triangle
 // primitives, index out of range, non-finite coordinates.
 Mesh read_mesh(const std::string& path);
-Mesh read_mesh(const std::string& path, const std::string& bytes);  // the bytes read already
+Mesh read_mesh(const std::string& path, std::string_view bytes);  // the bytes read already
 
 // The parts of a file in file order: OBJ "o" objects (an unnamed first part
 // for faces before any "o"), glTF nodes that hold a mesh (named after the
@@ -89,7 +90,7 @@ Mesh read_mesh(const std::string& path, const std::string& bytes);  // the bytes
 std::vector<NamedMesh> read_mesh_parts(const std::string& path);
 // The same, from the file's bytes read already (`path` names it and gives
 // the format; a caller that hashes the input reads it once).
-std::vector<NamedMesh> read_mesh_parts(const std::string& path, const std::string* bytes);
+std::vector<NamedMesh> read_mesh_parts(const std::string& path, std::string_view bytes);
 
 // All parts as one mesh (positions + translation), materials merged by
 // identical (name, colour, texture). Triangle order = part order.

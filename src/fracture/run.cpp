@@ -207,10 +207,11 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
     }
   }
 
-  std::string target_bytes = read_file(job.target);
+  const MappedFile target_file(job.target);
+  const std::string_view target_bytes = target_file.bytes();
   // The target's digest (for the manifest) on another core while the rest works.
   std::future<std::string> target_sha256 =
-      std::async(std::launch::async, [&target_bytes] { return sha256_hex(target_bytes); });
+      std::async(std::launch::async, [target_bytes] { return sha256_hex(target_bytes); });
   Mesh target = read_mesh(job.target, target_bytes);
   Library lib;
   std::string lib_file = job.library.empty() ? job.pattern : job.library;
