@@ -1,24 +1,27 @@
-// Whether a welded target intersects itself: the test CGAL's
-// PMP::does_self_intersect makes, pair for pair (kept as the oracle in the
-// tests), with a broad phase that costs a fraction of its box_intersection_d.
+// Whether a welded target intersects itself: the answer of CGAL's
+// PMP::does_self_intersect, pair for pair (kept as the oracle in the tests),
+// in about half its time.
 //
 // Why not call CGAL's: every closed target is checked before it is cut (a
 // self-intersection away from the cracks still leaves pieces whose volumes do
 // not add up to the solid's), so the check is on the command line's path. On a
-// 74k-triangle target, CGAL's takes about 60 ms (half in Box_intersection_d's
-// streamed segment tree, built for arbitrary box sets, half in the exact
-// tests) against the fracture's 50 ms. A surface's triangles are about the same
-// size and spread over a 2-manifold, so a uniform grid of cells a few
-// triangles wide finds the same box pairs for far less, and the pairs split
-// over threads with nothing shared.
-//
-// The narrow phase is CGAL's, unchanged (do_faces_intersect in
-// Polygon_mesh_processing/self_intersections.h), on the filtered exact Epick
-// predicates: triangles sharing an edge intersect only when they fold onto
-// each other (coplanar, third corners on the same side of the edge);
-// triangles sharing one corner when the edge opposite it in one meets the
-// other; any other pair when they meet at all. A collinear (degenerate)
-// triangle counts as a self-intersection, as in CGAL.
+// 74k-triangle target CGAL's takes about 65 ms, half in Box_intersection_d's
+// streamed segment tree (built for arbitrary box sets), half in the exact
+// tests, against the fracture's 50 ms. Here:
+//  - the box pairs come from a uniform grid of cells a few triangles wide (a
+//    surface's triangles are about the same size, spread over a 2-manifold),
+//    each pair tested in the one cell holding the low corner of the two
+//    boxes' overlap, the cells' triangles sorted so a cell's lie together;
+//  - neighbours around a vertex whose star is flat (flat_stars) are skipped:
+//    most pairs whose boxes meet are such neighbours, and none of them can
+//    intersect;
+//  - the rest go through CGAL's narrow phase, unchanged (do_faces_intersect
+//    in Polygon_mesh_processing/self_intersections.h) on the filtered exact
+//    Epick predicates: triangles sharing an edge intersect only when they fold
+//    onto each other (coplanar, third corners on the same side of the edge);
+//    triangles sharing one corner when the edge opposite it in one meets the
+//    other; any other pair when they meet at all. A collinear (degenerate)
+//    triangle counts as a self-intersection, as in CGAL.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
