@@ -63,7 +63,7 @@ void BM_Chain(benchmark::State& st) {
   LayerParams params;
   params.layers = 4;
   const std::vector<Grey> chain = mip_chain(tex.image, params.layers);
-  const Material material = load_material("glass");
+  const CrackMaterial material = load_material("glass");
   GrowSetup setup;
   setup.impact = {n / 2, n / 2};
   Grower grower;

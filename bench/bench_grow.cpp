@@ -40,7 +40,7 @@ void BM_Grow(benchmark::State& st) {
   const std::string name = kTextures[st.range(0)];
   const int n = static_cast<int>(st.range(1));
   StrengthGrid g = sample_grid(texture(name).image, n, n);
-  Material m = load_material("glass");
+  CrackMaterial m = load_material("glass");
   Grower grower;
   long nodes = 0;
   for (auto _ : st) {
@@ -57,7 +57,7 @@ void BM_Grow(benchmark::State& st) {
 void BM_SampleAndGrow(benchmark::State& st) {
   const std::string name = kTextures[st.range(0)];
   const int n = static_cast<int>(st.range(1));
-  Material m = load_material("glass");
+  CrackMaterial m = load_material("glass");
   Grower grower;
   for (auto _ : st) {
     StrengthGrid g = sample_grid(texture(name).image, n, n);

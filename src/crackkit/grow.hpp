@@ -25,9 +25,10 @@ struct GridPt {
   friend bool operator!=(GridPt a, GridPt b) { return !(a == b); }
 };
 
-// How a material turns texture into crack behaviour. Every field is documented
-// in docs/format-grow.md (crackkit.material).
-struct Material {
+// How a material turns texture into crack behaviour (a crack material, not
+// the surface material of a mesh: crackkit::Material in mesh.hpp). Every
+// field is documented in docs/format-grow.md (crackkit.material).
+struct CrackMaterial {
   std::string name;
   std::string description;
   double cost = 1.0;          // force spent per grid width of crack through black (s = 0)
@@ -58,9 +59,9 @@ struct Material {
 std::vector<std::string> builtin_material_names();
 // NAME (a built-in) or a crackkit.material JSON file (any argument with a '/' or
 // ending in .json). Unknown name: Error(Usage); bad file: Error(BadInput).
-Material load_material(const std::string& name_or_file);
-Material material_from_json(const Json& j, const std::string& file);
-Json material_to_json(const Material& m);  // with the crackkit.material header
+CrackMaterial load_material(const std::string& name_or_file);
+CrackMaterial material_from_json(const Json& j, const std::string& file);
+Json material_to_json(const CrackMaterial& m);  // with the crackkit.material header
 
 // Texture sampled at the grid nodes (bilinear), s in [0,1], 1 = weak.
 struct StrengthGrid {
@@ -112,7 +113,7 @@ struct GrowResult {
 // again on a grid of the same size allocates nothing but the paths.
 class Grower {
  public:
-  GrowResult grow(const StrengthGrid& g, const Material& m, const GrowSetup& setup);
+  GrowResult grow(const StrengthGrid& g, const CrackMaterial& m, const GrowSetup& setup);
 
  private:
   std::vector<int32_t> owner_, index_;  // first crack on a node and the node's index in it
@@ -156,7 +157,7 @@ struct GrowDoc {
   int w = 0, h = 0;
   GridPt impact;
   Crush crush;
-  Material material;
+  CrackMaterial material;
   std::string texture_path;  // as recorded: relative to the grow.json's folder
   std::string texture_sha256;
   std::string channel = "auto";
@@ -165,7 +166,7 @@ struct GrowDoc {
   std::vector<Crack> cracks;
 };
 
-Json grow_to_json(const GrowResult& r, const GrowOptions& o, const Material& m, const StrengthTexture& tex,
+Json grow_to_json(const GrowResult& r, const GrowOptions& o, const CrackMaterial& m, const StrengthTexture& tex,
                   const std::string& texture_ref);
 Json cracks_to_json(const std::vector<Crack>& cracks);
 // Reads cracks in the grow.json form and checks them (ids in order, kinds,

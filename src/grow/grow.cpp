@@ -91,7 +91,7 @@ StrengthGrid sample_grid(const Grey& img, int w, int h) {
   return g;
 }
 
-GrowResult Grower::grow(const StrengthGrid& g, const Material& m, const GrowSetup& setup) {
+GrowResult Grower::grow(const StrengthGrid& g, const CrackMaterial& m, const GrowSetup& setup) {
   const int W = g.w, H = g.h;
   if (W < kMinGridSide || H < kMinGridSide) fail_usage("--grid: at least 3x3 nodes");
   const size_t N = static_cast<size_t>(W) * H;

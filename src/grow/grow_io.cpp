@@ -145,7 +145,7 @@ std::vector<Crack> cracks_from_json(const Json& arr, int w, int h, const std::st
   return out;
 }
 
-Json grow_to_json(const GrowResult& r, const GrowOptions& o, const Material& m, const StrengthTexture& tex,
+Json grow_to_json(const GrowResult& r, const GrowOptions& o, const CrackMaterial& m, const StrengthTexture& tex,
                   const std::string& texture_ref) {
   Json j = make_header("crackkit.grow", 1, "crackgrow");
   Json p;
@@ -307,7 +307,7 @@ void run_crackgrow(const GrowOptions& in) {
   if (o.impact_radius < 0) fail_usage("--impact-radius: " + fmt(o.impact_radius) + " must not be negative");
   check_not_same_file(o.texture, o.output);
   if (!o.debug_png.empty()) check_not_same_file(o.texture, o.debug_png);
-  Material m = load_material(o.material);
+  CrackMaterial m = load_material(o.material);
   StrengthTexture tex = read_strength_texture(o.texture, o.channel, o.invert);
   if (o.impact_given_px) {
     int tw = tex.image.width, th = tex.image.height;

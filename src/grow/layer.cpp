@@ -38,7 +38,7 @@ struct Segment {
 
 class Router {
  public:
-  Router(int w, int h, const Crush& crush, const Material& m) : w_(w), h_(h), m_(m) {
+  Router(int w, int h, const Crush& crush, const CrackMaterial& m) : w_(w), h_(h), m_(m) {
     size_t n = static_cast<size_t>(w) * h;
     occ_.assign(n, -1);
     edges_.assign(n, 0);
@@ -234,7 +234,7 @@ class Router {
   };
 
   int w_, h_;
-  const Material& m_;
+  const CrackMaterial& m_;
   double step_[8];
   std::vector<int32_t> occ_;
   std::vector<uint8_t> edges_, blocked_, from_;

@@ -13,11 +13,11 @@ namespace crackkit {
 
 namespace {
 
-std::vector<Material> builtins() {
-  std::vector<Material> v;
+std::vector<CrackMaterial> builtins() {
+  std::vector<CrackMaterial> v;
   {
     // Glass: cheap to crack, long straight runs, many branches (report §5.2).
-    Material m;
+    CrackMaterial m;
     m.name = "glass";
     m.description = "brittle and uniform: long, fairly straight cracks that branch often";
     m.cost = 0.7;
@@ -42,7 +42,7 @@ std::vector<Material> builtins() {
     v.push_back(m);
   }
   {
-    Material m;
+    CrackMaterial m;
     m.name = "ceramic";
     m.description = "brittle, a little tougher than glass: medium runs, moderate branching";
     m.cost = 1.1;
@@ -68,7 +68,7 @@ std::vector<Material> builtins() {
   }
   {
     // Stone: tough and grainy: short, rough cracks that rarely split.
-    Material m;
+    CrackMaterial m;
     m.name = "stone";
     m.description = "tough and grainy: short, rough cracks that seldom branch";
     m.cost = 2.0;
@@ -95,7 +95,7 @@ std::vector<Material> builtins() {
   {
     // Wood: splits along the grain; crossing it costs 2x, so cracks set off across
     // the grain zig-zag along it and cross only slowly.
-    Material m;
+    CrackMaterial m;
     m.name = "wood";
     m.description = "fibrous: cracks run along the grain (rows of the texture), crossing it costs 2x";
     m.cost = 1.2;
@@ -126,32 +126,32 @@ std::vector<Material> builtins() {
 
 struct Field {
   const char* key;
-  double Material::*value;
+  double CrackMaterial::*value;
   double lo, hi;
   bool lo_open;
 };
 
 const Field kFields[] = {
-    {"cost", &Material::cost, 0, 1000, true},
-    {"floor", &Material::floor, 0, 1, false},
-    {"meander", &Material::meander, 0, 10, false},
-    {"steer", &Material::steer, 0, 10, false},
-    {"launch", &Material::launch, 0, 10, false},
-    {"launch_steer", &Material::launch_steer, 0, 100, false},
-    {"lookahead", &Material::lookahead, 0, 10, false},
-    {"farsight", &Material::farsight, 0, 10, false},
-    {"farsight_distance", &Material::farsight_distance, 0, 1, false},
-    {"repel", &Material::repel, 0, 10, false},
-    {"branch_rate", &Material::branch_rate, 0, 1000, false},
-    {"branch_weak", &Material::branch_weak, 0, 1, false},
-    {"branch_tie", &Material::branch_tie, 0, 10, false},
-    {"branch_tie_rate", &Material::branch_tie_rate, 0, 1000, false},
-    {"branch_share", &Material::branch_share, 0, 0.95, true},
-    {"branch_min_force", &Material::branch_min_force, 0, 1000, false},
-    {"branch_spacing", &Material::branch_spacing, 0, 10, false},
-    {"branch_angle", &Material::branch_angle, 0, 90, true},
-    {"grain_angle", &Material::grain_angle, -360, 360, false},
-    {"grain_anisotropy", &Material::grain_anisotropy, 0, 100, false},
+    {"cost", &CrackMaterial::cost, 0, 1000, true},
+    {"floor", &CrackMaterial::floor, 0, 1, false},
+    {"meander", &CrackMaterial::meander, 0, 10, false},
+    {"steer", &CrackMaterial::steer, 0, 10, false},
+    {"launch", &CrackMaterial::launch, 0, 10, false},
+    {"launch_steer", &CrackMaterial::launch_steer, 0, 100, false},
+    {"lookahead", &CrackMaterial::lookahead, 0, 10, false},
+    {"farsight", &CrackMaterial::farsight, 0, 10, false},
+    {"farsight_distance", &CrackMaterial::farsight_distance, 0, 1, false},
+    {"repel", &CrackMaterial::repel, 0, 10, false},
+    {"branch_rate", &CrackMaterial::branch_rate, 0, 1000, false},
+    {"branch_weak", &CrackMaterial::branch_weak, 0, 1, false},
+    {"branch_tie", &CrackMaterial::branch_tie, 0, 10, false},
+    {"branch_tie_rate", &CrackMaterial::branch_tie_rate, 0, 1000, false},
+    {"branch_share", &CrackMaterial::branch_share, 0, 0.95, true},
+    {"branch_min_force", &CrackMaterial::branch_min_force, 0, 1000, false},
+    {"branch_spacing", &CrackMaterial::branch_spacing, 0, 10, false},
+    {"branch_angle", &CrackMaterial::branch_angle, 0, 90, true},
+    {"grain_angle", &CrackMaterial::grain_angle, -360, 360, false},
+    {"grain_anisotropy", &CrackMaterial::grain_anisotropy, 0, 100, false},
 };
 
 std::string num(double d) {
@@ -169,7 +169,7 @@ std::vector<std::string> builtin_material_names() {
   return n;
 }
 
-Json material_to_json(const Material& m) {
+Json material_to_json(const CrackMaterial& m) {
   Json j = make_header("crackkit.material", 1, "crackkit");
   j["name"] = m.name;
   j["description"] = m.description;
@@ -178,7 +178,7 @@ Json material_to_json(const Material& m) {
   return j;
 }
 
-Material material_from_json(const Json& j, const std::string& file) {
+CrackMaterial material_from_json(const Json& j, const std::string& file) {
   // A material file is written by hand, so it carries no generator: check the
   // header here rather than with check_header.
   if (!j.is_object()) fail_input(file, "expected a JSON object (crackkit.material)");
@@ -192,7 +192,7 @@ Material material_from_json(const Json& j, const std::string& file) {
   for (const Field& f : kFields) known.insert(f.key);
   for (auto it = j.begin(); it != j.end(); ++it)
     if (!known.count(it.key())) fail_input(file, "unknown field \"" + it.key() + "\"");
-  Material m;
+  CrackMaterial m;
   m.name = need_string(j, "name", file);
   if (m.name.empty()) fail_input(file, "name: must not be empty");
   if (j.contains("description")) m.description = need_string(j, "description", file);
@@ -210,7 +210,7 @@ Material material_from_json(const Json& j, const std::string& file) {
   return m;
 }
 
-Material load_material(const std::string& arg) {
+CrackMaterial load_material(const std::string& arg) {
   bool is_file = arg.find('/') != std::string::npos || extension_lower(arg) == "json" || arg == "-";
   if (!is_file) {
     for (const auto& m : builtins())

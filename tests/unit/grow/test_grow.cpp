@@ -192,7 +192,7 @@ TEST(GrowPhysics, WoodFollowsItsGrain) {
   EXPECT_GT(wood, 0.6) << "glass " << glass;
   EXPECT_GT(wood, glass + 0.3) << "wood " << wood << " glass " << glass;
   // Turning the grain turns the cracks.
-  Material turned = load_material("wood");
+  CrackMaterial turned = load_material("wood");
   turned.grain_angle = 90;
   GrowSetup s;
   s.impact = {128, 128};
@@ -266,7 +266,7 @@ TEST(GrowPhysics, EndReasonsFollowForce) {
 // same result as a fresh one.
 TEST(Grow, GrowerReuseIsClean) {
   StrengthGrid g = grid_of(99, 77, [](int i, int j) { return 0.5f + 0.5f * ((i / 9 + j / 7) % 2); });
-  Material m = load_material("glass");
+  CrackMaterial m = load_material("glass");
   GrowSetup s;
   s.impact = {40, 30};
   Grower reused;

@@ -152,7 +152,7 @@ TEST(Layer, ReroutesAreCheaperOnTheirLevel) {
   GrowDoc d = doc_from("fbm", 193, "glass", 2);
   std::vector<Grey> chain = mip_chain(tex, 4);
   LayerResult r = layers_for(d, tex, 4);
-  const Material& m = d.material;
+  const CrackMaterial& m = d.material;
   for (int k = 1; k < 4; ++k) {
     StrengthGrid g = sample_grid(chain[k], d.w, d.h);
     auto cost = [&](const std::vector<Crack>& cracks) {

@@ -7,7 +7,7 @@ using namespace growtest;
 
 // data/materials/NAME.json holds exactly the built-in NAME (so the tools,
 // which carry the built-ins, and the documented files never drift apart).
-TEST(Material, BundledFilesEqualBuiltins) {
+TEST(CrackMaterial, BundledFilesEqualBuiltins) {
   auto names = builtin_material_names();
   for (const char* need : {"glass", "ceramic", "stone", "wood"})
     EXPECT_NE(std::find(names.begin(), names.end(), need), names.end()) << need;
@@ -25,17 +25,17 @@ TEST(Material, BundledFilesEqualBuiltins) {
 }
 
 // Round trip: to_json then from_json keeps every field.
-TEST(Material, RoundTrip) {
-  Material m = load_material("wood");
+TEST(CrackMaterial, RoundTrip) {
+  CrackMaterial m = load_material("wood");
   m.cost = 3.25;
   m.grain_angle = 30;
-  Material back = material_from_json(material_to_json(m), "m.json");
+  CrackMaterial back = material_from_json(material_to_json(m), "m.json");
   EXPECT_EQ(material_to_json(back), material_to_json(m));
 }
 
 // Unknown fields, missing fields, out-of-range values, wrong format or a newer
 // version: exit 1 with the file and field named.
-TEST(Material, RefusesBadFiles) {
+TEST(CrackMaterial, RefusesBadFiles) {
   Json good = material_to_json(load_material("glass"));
   auto err = [&](const std::function<void(Json&)>& edit) {
     Json j = good;
@@ -59,7 +59,7 @@ TEST(Material, RefusesBadFiles) {
 }
 
 // Unknown names are usage errors listing what is built in; files are read.
-TEST(Material, NamesAndFiles) {
+TEST(CrackMaterial, NamesAndFiles) {
   auto e = error_of([] { load_material("jelly"); });
   EXPECT_EQ(e.second, 2);
   fs::path p = scratch("custom.json");
@@ -67,7 +67,7 @@ TEST(Material, NamesAndFiles) {
   j["name"] = "granite";
   j["cost"] = 5.0;
   write_file_atomic(p.string(), dump_canonical(j));
-  Material m = load_material(p.string());
+  CrackMaterial m = load_material(p.string());
   EXPECT_EQ(m.name, "granite");
   EXPECT_EQ(m.cost, 5.0);
   e = error_of([&] { load_material(scratch("missing.json").string()); });
