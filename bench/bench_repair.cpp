@@ -46,21 +46,7 @@ double median_ms(int reps, F&& f) {
   return t[t.size() / 2];
 }
 
-GeoMesh welded(const Mesh& m) {
-  GeoMesh g;
-  std::map<std::array<double, 3>, uint32_t> id;
-  for (const auto& t : m.triangles) {
-    std::array<uint32_t, 3> tri{};
-    for (int k = 0; k < 3; ++k) {
-      const Vec3& p = m.positions[t[k]];
-      auto it = id.emplace(std::array<double, 3>{p.x, p.y, p.z}, static_cast<uint32_t>(g.points.size()));
-      if (it.second) g.points.push_back(p);
-      tri[k] = it.first->second;
-    }
-    g.tris.push_back(tri);
-  }
-  return g;
-}
+using fixtures::welded;
 
 Mesh moved(Mesh m, Vec3 by) {
   for (Vec3& p : m.positions) p = p + by;

@@ -110,17 +110,16 @@ std::vector<NamedMesh> read_parts(const std::string& path, const std::string_vie
   std::optional<MappedFile> file;
   if (!given) file.emplace(path);
   const std::string_view bytes = given ? *given : file->bytes();
-  // OBJ is parsed where the bytes are; the other readers take a string.
-  auto owned = [&] { return std::string(bytes); };
+  // OBJ is parsed where the bytes are; the other readers take a copy.
   std::vector<NamedMesh> parts;
   if (ext == "obj") {
     parts = detail::read_obj(shown, bytes);
   } else if (ext == "gltf" || ext == "glb") {
-    parts = detail::read_gltf(path, owned(), ext == "glb");
+    parts = detail::read_gltf(path, std::string(bytes), ext == "glb");
   } else if (ext == "off" || ext == "ply" || ext == "stl") {
-    parts = detail::read_openmesh(path, owned());
+    parts = detail::read_openmesh(path, std::string(bytes));
   } else {
-    parts = detail::read_assimp(path, owned());
+    parts = detail::read_assimp(path, std::string(bytes));
   }
   if (parts.empty()) fail_input(shown, "empty mesh: no triangles");
   for (auto& p : parts) {

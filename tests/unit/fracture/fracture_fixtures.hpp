@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "crackkit/fracture_split.hpp"
 #include "crackkit/icosphere.hpp"
+#include "crackkit/manifold.hpp"
 #include "crackkit/pattern.hpp"
 #include "crackkit/rng.hpp"
 
@@ -38,6 +40,16 @@ inline Mesh box(Vec3 lo, Vec3 hi) {
   quad({l.x, h.y, l.z}, {l.x, l.y, l.z}, {l.x, l.y, h.z}, {l.x, h.y, h.z}, {-1, 0, 0});
   quad({h.x, l.y, l.z}, {h.x, h.y, l.z}, {h.x, h.y, h.z}, {h.x, l.y, h.z}, {1, 0, 0});
   return m;
+}
+
+// The mesh welded by exact position, as the fracture's own GeoMesh is
+// (crackkit's weld_by_position), for the tests of the split's internals.
+inline crackkit::fracture_detail::GeoMesh welded(const Mesh& m) {
+  crackkit::fracture_detail::GeoMesh g;
+  std::vector<uint32_t> remap;
+  crackkit::weld_by_position(m.positions, remap, g.points);
+  for (const auto& t : m.triangles) g.tris.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
+  return g;
 }
 
 // Icosphere of radius r: 20 * 4^level triangles, smooth normals, spherical UVs

@@ -23,20 +23,7 @@ using namespace crackkit::fracture_detail;
 
 namespace {
 
-// Welded by exact position, as the fracture's own GeoMesh is.
-GeoMesh welded(const Mesh& m) {
-  GeoMesh g;
-  std::map<std::array<double, 3>, uint32_t> id;
-  std::vector<uint32_t> remap(m.positions.size());
-  for (size_t i = 0; i < m.positions.size(); ++i) {
-    const Vec3& p = m.positions[i];
-    auto it = id.emplace(std::array<double, 3>{p.x, p.y, p.z}, static_cast<uint32_t>(g.points.size()));
-    if (it.second) g.points.push_back(p);
-    remap[i] = it.first->second;
-  }
-  for (const auto& t : m.triangles) g.tris.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
-  return g;
-}
+using fixtures::welded;
 
 GeoMesh join(GeoMesh a, const GeoMesh& b) {
   const uint32_t o = static_cast<uint32_t>(a.points.size());
