@@ -27,9 +27,9 @@ target_compile_definitions(crackkit_core PUBLIC _USE_MATH_DEFINES)
 target_compile_definitions(crackkit_core PRIVATE
   CRACKKIT_MODULE_DIR_INSTALLED="${CMAKE_INSTALL_PREFIX}/lib/crackkit")
 # A library core loads with dlopen() when a file needs it (the OpenImageIO
-# module for images, the Assimp one for FBX/COLLADA/.x/3DS meshes):
-# build/lib/crackkit/ beside build/bin/ (and PREFIX/lib/crackkit/ when
-# installed), found relative to the tool. `define` tells core it is linked.
+# module for images): build/lib/crackkit/ beside build/bin/ (and
+# PREFIX/lib/crackkit/ when installed), found relative to the tool. `define`
+# tells core it is linked.
 function(crackkit_module name source define)
   if(CRACKKIT_SANITIZE)
     # LeakSanitizer (GCC 12) crashes at exit walking the dynamic TLS of a
@@ -51,7 +51,15 @@ function(crackkit_module name source define)
   install(TARGETS crackkit_${name} LIBRARY DESTINATION lib/crackkit)
 endfunction()
 crackkit_module(oiio imageio/oiio_module.cpp CRACKKIT_OIIO_LINKED OpenImageIO::OpenImageIO)
-crackkit_module(assimp assimp/assimp_module.cpp CRACKKIT_ASSIMP_LINKED assimp::assimp)
+# The Assimp importer for FBX/COLLADA/.x/3DS meshes: a program core runs for
+# each such file (crackkit/assimp_module.h), in the modules' folder.
+add_executable(crackkit_assimp_import assimp/assimp_module.cpp assimp/import_main.cpp)
+target_include_directories(crackkit_assimp_import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crackkit_assimp_import PRIVATE assimp::assimp)
+set_target_properties(crackkit_assimp_import PROPERTIES OUTPUT_NAME crackkit-assimp-import
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/crackkit)
+add_dependencies(crackkit_core crackkit_assimp_import)  # every tool that reads meshes needs it beside it
+install(TARGETS crackkit_assimp_import RUNTIME DESTINATION lib/crackkit)
 # grow: crackgrow + cracklayer.
 crackkit_component(grow crackkit_core)
 # cells: enclose, volumize (CGAL arrangements), mesh (CGAL CDT), library.

@@ -1,7 +1,7 @@
-// The Assimp plug-in of crackkit's mesh reading (src/core/mesh_assimp.cpp): a
-// small shared module, the only code linked against Assimp, loaded with
-// dlopen() only when a mesh file has one of its formats (FBX, COLLADA,
-// DirectX .x, 3DS), so no tool pays Assimp's load time otherwise.
+// The Assimp side of crackkit's mesh reading, the only code linked against
+// Assimp: built into the program crackkit-assimp-import (import_main.cpp),
+// which the core runs only when a mesh file has one of its formats (FBX,
+// COLLADA, DirectX .x, 3DS), so no tool pays Assimp's load time otherwise.
 //
 // Plain C entry points (crackkit/assimp_module.h): no C++ types cross the
 // boundary. The module flattens Assimp's node tree into one part per node
@@ -152,8 +152,6 @@ using crackkit::module_abi::put_error;
 }  // namespace
 
 extern "C" {
-
-int crackkit_assimp_abi(void) { return CRACKKIT_ASSIMP_ABI; }
 
 int crackkit_assimp_read(const char* path, const void* bytes, size_t size, crackkit_assimp_scene* out, char* err,
                          size_t errlen) {

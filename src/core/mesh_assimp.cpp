@@ -1,10 +1,12 @@
 // Mesh formats read through Assimp (FBX, COLLADA, DirectX .x, 3DS): the core
-// side of the Assimp module (src/assimp/, libcrackkit_assimp.so), loaded with
-// dlopen() on the first such file so that no tool links Assimp (its ~200
-// importers would cost every start). The module flattens the node tree into
-// parts with world transforms applied; here they become crackkit meshes.
-#include <dlfcn.h>
+// side of crackkit's Assimp importer (src/assimp/, the program
+// crackkit-assimp-import), run for each such file so that no tool links
+// Assimp (its ~200 importers would cost every start) and no importer's crash
+// takes the tool with it. The importer flattens the node tree into parts with
+// world transforms applied; here they become crackkit meshes.
 #include <fcntl.h>
+#include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,7 +15,6 @@
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <mutex>
 
 #include "crackkit/assimp_module.h"
 #include "crackkit/error.hpp"
@@ -21,67 +22,15 @@
 #include "crackkit/module.hpp"
 #include "mesh_detail.hpp"
 
-#ifdef CRACKKIT_ASSIMP_LINKED
-// Sanitized builds link the module (src/CMakeLists.txt): this reference keeps
-// it (and Assimp) loaded from the start; assimp_module() still dlopen()s it.
-extern "C" {
-__attribute__((used)) int (*const crackkit_assimp_linked)(void) = &crackkit_assimp_abi;
-}
-#endif
-
 namespace crackkit::detail {
 
 namespace {
-
-struct AssimpModule {
-  decltype(&crackkit_assimp_read) read = nullptr;
-  decltype(&crackkit_assimp_free) free = nullptr;
-  std::string error;  // why it could not be loaded ("" when loaded)
-};
-
-const AssimpModule& assimp_module() {
-  static AssimpModule m;
-  static std::once_flag once;
-  std::call_once(once, [] {
-    open_module("libcrackkit_assimp.so", "CRACKKIT_ASSIMP_MODULE", "Assimp", [](void* h) {
-      auto abi = reinterpret_cast<decltype(&crackkit_assimp_abi)>(::dlsym(h, "crackkit_assimp_abi"));
-      m.read = reinterpret_cast<decltype(m.read)>(::dlsym(h, "crackkit_assimp_read"));
-      m.free = reinterpret_cast<decltype(m.free)>(::dlsym(h, "crackkit_assimp_free"));
-      if (abi && abi() == CRACKKIT_ASSIMP_ABI && m.read && m.free) return true;
-      m.read = nullptr;
-      return false;
-    }, m.error);
-  });
-  return m;
-}
 
 UvWrap wrap_of(int w) {
   return w == CRACKKIT_ASSIMP_MIRRORED_REPEAT ? UvWrap::MirroredRepeat
          : w == CRACKKIT_ASSIMP_CLAMP         ? UvWrap::ClampToEdge
                                               : UvWrap::Repeat;
 }
-
-// Assimp runs in a child process. Its importers are not hardened against
-// every file (Assimp 5.2.5 frees twice, and aborts, on its own ASCII FBX
-// export of a mesh with an embedded image), and a crash there must not take
-// the tool with it: the child imports and sends the scene back through a
-// pipe; a child that dies is a file that cannot be read.
-//
-// The scene as the child writes it: a status byte (0: a scene, 1: Assimp's
-// error text), then counts as uint64, strings as a count and their bytes,
-// arrays as a present flag and their bytes.
-struct Wire {
-  std::string out;
-  void put(const void* p, size_t n) { out.append(static_cast<const char*>(p), n); }
-  void u64(uint64_t v) { put(&v, sizeof v); }
-  void str(const char* s, size_t n) { u64(n), put(s, n); }
-  void str(const char* s) { str(s, std::strlen(s)); }
-  template <class T>
-  void array(const T* p, size_t n) {
-    u64(p ? 1 : 0);
-    if (p) put(p, n * sizeof(T));
-  }
-};
 
 struct Truncated {};
 
@@ -163,40 +112,11 @@ struct ImportedScene {
   }
 };
 
-// The child's side: the module's scene, or its error, on the wire.
-std::string wire_scene(const AssimpModule& mod, const std::string& path, const std::string& bytes) {
-  Wire w;
-  crackkit_assimp_scene s;
-  char err[512] = "";
-  if (mod.read(path.c_str(), bytes.data(), bytes.size(), &s, err, sizeof err) != CRACKKIT_ASSIMP_OK) {
-    w.put("\1", 1);
-    w.str(err);
-    return w.out;
-  }
-  w.put("\0", 1);
-  w.u64(s.nmaterials);
-  for (size_t i = 0; i < s.nmaterials; ++i) {
-    const crackkit_assimp_material& m = s.materials[i];
-    w.str(m.name), w.str(m.texture), w.str(m.image_format);
-    w.str(reinterpret_cast<const char*>(m.image), m.image ? m.image_size : 0);
-    w.put(m.base_color, sizeof m.base_color);
-    w.u64(static_cast<uint64_t>(m.wrap_u)), w.u64(static_cast<uint64_t>(m.wrap_v));
-  }
-  w.u64(s.nparts);
-  for (size_t i = 0; i < s.nparts; ++i) {
-    const crackkit_assimp_part& p = s.parts[i];
-    w.str(p.name), w.u64(p.nvertices), w.u64(p.ntriangles);
-    w.array(p.positions, 3 * p.nvertices), w.array(p.normals, 3 * p.nvertices), w.array(p.uvs, 2 * p.nvertices);
-    w.array(p.triangles, 3 * p.ntriangles), w.array(p.tri_material, p.ntriangles);
-  }
-  mod.free(&s);
-  return w.out;
-}
-
-// The parent's side; throws Truncated on a short or malformed message.
+// The importer's message; throws Truncated on a short or malformed one.
 ImportedScene unwire_scene(const std::string& in, std::string& error) {
   Unwire r(in);
   ImportedScene sc;
+  if (r.u64() != CRACKKIT_ASSIMP_WIRE) throw Truncated{};
   char status = 0;
   r.get(&status, 1);
   if (status != 0) {
@@ -227,38 +147,41 @@ ImportedScene unwire_scene(const std::string& in, std::string& error) {
   return sc;
 }
 
-// Imports in a forked child; `error` is set (and the scene empty) when
-// Assimp refuses the file or the child dies.
-ImportedScene import_isolated(const AssimpModule& mod, const std::string& path, const std::string& bytes,
-                              std::string& error) {
+// Runs the importer on the file's bytes; `error` is set (and the scene empty)
+// when Assimp refuses the file or the importer dies. The importer is spawned
+// (posix_spawn: a fresh process, safe from any thread of the caller), its
+// stdin and stdout one socket, so that writing to an importer that has died
+// is an error (MSG_NOSIGNAL) rather than a SIGPIPE; its stderr (an abort's
+// own message) goes nowhere: the caller says what happened, in one line.
+ImportedScene import_in_helper(const std::string& program, const std::string& path, const std::string& bytes,
+                                std::string& error) {
+  const std::string shown = display_name(path);
   int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) fail_input(display_name(path), std::string("cannot import: pipe: ") + std::strerror(errno));
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]), ::close(fds[1]);
-    fail_input(display_name(path), std::string("cannot import: fork: ") + std::strerror(errno));
-  }
-  if (pid == 0) {  // the child: import, write, leave without running the parent's exit handlers
-    ::close(fds[0]);
-    // Nothing of the child on the tool's stderr (an abort's own message):
-    // the parent says what happened, in one line.
-    const int quiet = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-    if (quiet >= 0) ::dup2(quiet, STDERR_FILENO);
-    std::string msg;
-    try {
-      msg = wire_scene(mod, path, bytes);
-    } catch (...) {
-      ::_exit(3);
-    }
-    for (size_t at = 0; at < msg.size();) {
-      const ssize_t n = ::write(fds[1], msg.data() + at, msg.size() - at);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) ::_exit(4);
-      at += static_cast<size_t>(n);
-    }
-    ::_exit(0);
-  }
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
+    fail_input(shown, std::string("cannot run the Assimp importer: socketpair: ") + std::strerror(errno));
+  posix_spawn_file_actions_t acts;
+  posix_spawn_file_actions_init(&acts);
+  posix_spawn_file_actions_adddup2(&acts, fds[1], STDIN_FILENO);
+  posix_spawn_file_actions_adddup2(&acts, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addopen(&acts, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  std::string name_arg = path;
+  char* argv[] = {const_cast<char*>(program.c_str()), name_arg.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = ::posix_spawn(&pid, program.c_str(), &acts, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&acts);
   ::close(fds[1]);
+  if (spawned != 0) {
+    ::close(fds[0]);
+    fail_input(shown, "cannot run the Assimp importer " + program + ": " + std::strerror(spawned));
+  }
+  // The importer reads all of its input before it writes: send, then read.
+  for (size_t at = 0; at < bytes.size();) {
+    const ssize_t n = ::send(fds[0], bytes.data() + at, bytes.size() - at, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;  // it died; its exit status says how
+    at += static_cast<size_t>(n);
+  }
+  ::shutdown(fds[0], SHUT_WR);
   std::string in;
   char buf[1 << 16];
   for (;;) {
@@ -271,8 +194,8 @@ ImportedScene import_isolated(const AssimpModule& mod, const std::string& path, 
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  // (A sanitizer that catches the importer's fault ends the child with an
-  // exit status rather than a signal: the same crash.)
+  // (A sanitizer that catches the importer's fault ends it with an exit
+  // status rather than a signal: the same crash.)
   if (WIFSIGNALED(status)) {
     error = std::string("the importer crashed (") + ::strsignal(WTERMSIG(status)) + ")";
     return {};
@@ -284,7 +207,7 @@ ImportedScene import_isolated(const AssimpModule& mod, const std::string& path, 
   try {
     return unwire_scene(in, error);
   } catch (const Truncated&) {
-    error = "the importer sent a malformed scene";
+    error = "the importer sent a malformed scene (is " + program + " of this crackkit version?)";
     return {};
   }
 }
@@ -294,12 +217,13 @@ ImportedScene import_isolated(const AssimpModule& mod, const std::string& path, 
 std::vector<NamedMesh> read_assimp(const std::string& path, const std::string& bytes) {
   const std::string shown = display_name(path);
   const std::string ext = extension_lower(path);
-  const AssimpModule& mod = assimp_module();
-  if (!mod.read)
-    fail_input(shown, "reading ." + ext + " needs crackkit's Assimp module, which cannot be loaded (" + mod.error +
-                          "; set CRACKKIT_ASSIMP_MODULE to its path)");
   std::string error;
-  ImportedScene imported = import_isolated(mod, path, bytes, error);
+  // Looked up for each file (a few access() calls beside a process start).
+  const std::string importer = find_module_program("crackkit-assimp-import", "CRACKKIT_ASSIMP_IMPORTER", error);
+  if (importer.empty())
+    fail_input(shown, "reading ." + ext + " needs crackkit's Assimp importer, which cannot be found (" + error +
+                          "; set CRACKKIT_ASSIMP_IMPORTER to its path)");
+  ImportedScene imported = import_in_helper(importer, path, bytes, error);
   if (!error.empty()) {
     for (char& c : error)
       if (c == '\n' || c == '\r') c = ' ';  // one line

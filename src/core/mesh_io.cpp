@@ -1,6 +1,6 @@
 // Mesh IO entry points: format dispatch by extension, validation, merging.
 // The formats themselves: mesh_obj.cpp, mesh_openmesh.cpp, mesh_gltf.cpp,
-// mesh_assimp.cpp (FBX, COLLADA, DirectX .x, 3DS through the Assimp module).
+// mesh_assimp.cpp (FBX, COLLADA, DirectX .x, 3DS through the Assimp importer).
 #include <cmath>
 #include <filesystem>
 #include <map>

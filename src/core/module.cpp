@@ -29,21 +29,27 @@ std::string one_line(std::string e) {
   for (size_t p; (p = e.find('\n')) != std::string::npos;) e.replace(p, 1, "; ");
   return e;
 }
-}  // namespace
 
-void* open_module(const char* file_name, const char* env_var, const char* what,
-                  const std::function<bool(void*)>& bind, std::string& error) {
+// Where a module or helper program `file_name` may be: $env_var when set, else
+// build/bin/tool -> build/lib/crackkit/, PREFIX/bin/tool -> PREFIX/lib/crackkit/,
+// then the installed PREFIX/lib/crackkit/.
+std::vector<std::string> module_candidates(const char* file_name, const char* env_var) {
   std::vector<std::string> tries;
   if (const char* env = std::getenv(env_var); env && *env) {
     tries.push_back(env);
   } else {
     std::string dir = exe_dir();
-    // build/bin/tool -> build/lib/crackkit/; PREFIX/bin/tool -> PREFIX/lib/crackkit/
     if (!dir.empty()) tries.push_back(dir + "/../lib/crackkit/" + file_name);
     if (*CRACKKIT_MODULE_DIR_INSTALLED) tries.push_back(std::string(CRACKKIT_MODULE_DIR_INSTALLED) + "/" + file_name);
   }
+  return tries;
+}
+}  // namespace
+
+void* open_module(const char* file_name, const char* env_var, const char* what,
+                  const std::function<bool(void*)>& bind, std::string& error) {
   std::string first_error;
-  for (const std::string& path : tries) {
+  for (const std::string& path : module_candidates(file_name, env_var)) {
     if (::access(path.c_str(), F_OK) != 0 && !first_error.empty()) continue;
     void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!h) {
@@ -59,6 +65,20 @@ void* open_module(const char* file_name, const char* env_var, const char* what,
   }
   error = first_error.empty() ? std::string(file_name) + " not found" : first_error;
   return nullptr;
+}
+
+std::string find_module_program(const char* file_name, const char* env_var, std::string& error) {
+  const std::vector<std::string> tries = module_candidates(file_name, env_var);
+  for (const std::string& path : tries)
+    if (::access(path.c_str(), X_OK) == 0) {
+      error.clear();
+      return path;
+    }
+  if (tries.empty())
+    error = std::string(file_name) + " not found";
+  else
+    error = tries.front() + (::access(tries.front().c_str(), F_OK) == 0 ? ": not executable" : ": not found");
+  return "";
 }
 
 }  // namespace crackkit

@@ -1,7 +1,17 @@
-/* The C interface between crackkit's core (src/core/mesh_assimp.cpp) and its
-   Assimp module (src/assimp/assimp_module.cpp, libcrackkit_assimp.so), which
-   the core loads with dlopen() only when a mesh file has one of the formats
-   Assimp reads for crackkit (FBX, COLLADA, DirectX .x, 3DS). */
+/* crackkit's Assimp importer: the C interface of src/assimp/assimp_module.cpp
+   (the only code linked against Assimp) and the message its program
+   crackkit-assimp-import (src/assimp/import_main.cpp) sends back to the core
+   (src/core/mesh_assimp.cpp), which runs it for each mesh file in one of the
+   formats Assimp reads for crackkit (FBX, COLLADA, DirectX .x, 3DS).
+
+   The message on the program's stdout, in the machine's byte order (the
+   program runs beside its caller): uint64 CRACKKIT_ASSIMP_WIRE; a status byte
+   (0: a scene, 1: Assimp's refusal as a string); for a scene the material
+   count, each material (name, texture, image_format, image as strings; 4
+   doubles base_color; wrap_u, wrap_v as uint64), the part count, each part
+   (name as a string; nvertices, ntriangles; positions, normals, uvs,
+   triangles, tri_material as arrays). A count is a uint64, a string a count
+   and its bytes, an array a uint64 present flag (0 for NULL) and its bytes. */
 #pragma once
 #include <stddef.h>
 #include <stdint.h>
@@ -10,8 +20,8 @@
 extern "C" {
 #endif
 
-/* Bumped whenever a struct or a signature below changes. */
-#define CRACKKIT_ASSIMP_ABI 2
+/* "CRKASS", then the message's version, bumped whenever it changes. */
+#define CRACKKIT_ASSIMP_WIRE 0x43524b4153530003ull
 
 enum { CRACKKIT_ASSIMP_OK = 0, CRACKKIT_ASSIMP_CANNOT_READ = 1 };
 /* A texture's wrap, as crackkit::UvWrap orders it. */
@@ -53,7 +63,6 @@ typedef struct crackkit_assimp_scene {
   void* owner; /* the module's storage behind every pointer above */
 } crackkit_assimp_scene;
 
-int crackkit_assimp_abi(void);
 /* Imports the file's bytes (path gives the name and the format hint). On
    failure returns CANNOT_READ with Assimp's message in err. */
 int crackkit_assimp_read(const char* path, const void* bytes, size_t size, crackkit_assimp_scene* out, char* err,

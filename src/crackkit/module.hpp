@@ -1,7 +1,8 @@
-// crackkit's optional modules: shared libraries in build/lib/crackkit/ (or
-// PREFIX/lib/crackkit/ once installed) that wrap a heavy library
-// (OpenImageIO, Assimp) behind a small C ABI, loaded with dlopen() on first
-// need so that no tool pays that library's start-up otherwise.
+// crackkit's optional modules, in build/lib/crackkit/ (or PREFIX/lib/crackkit/
+// once installed), each wrapping a heavy library so that no tool pays that
+// library's start-up unless a file needs it: a shared library behind a small
+// C ABI, loaded with dlopen() on first need (OpenImageIO), or a helper program
+// run for each file (Assimp, whose importers must not crash the caller).
 #pragma once
 #include <functional>
 #include <string>
@@ -15,5 +16,9 @@ namespace crackkit {
 // version"). Returns the handle, or nullptr with `error` saying why (one line).
 void* open_module(const char* file_name, const char* env_var, const char* what,
                   const std::function<bool(void*)>& bind, std::string& error);
+
+// The path of the helper program `file_name`, searched as open_module()
+// searches; "" with `error` ("PATH: not found") when none is executable.
+std::string find_module_program(const char* file_name, const char* env_var, std::string& error);
 
 }  // namespace crackkit

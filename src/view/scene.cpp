@@ -50,7 +50,7 @@ namespace {
 std::string stem(const std::string& path) { return fs::path(path).filename().string(); }
 
 bool is_mesh_extension(const std::string& ext) {
-  const auto& known = mesh_read_formats();  // the core readers' and the Assimp module's
+  const auto& known = mesh_read_formats();  // the core readers' and the Assimp importer's
   return std::find(known.begin(), known.end(), ext) != known.end();
 }
 

@@ -1,4 +1,4 @@
-# fracture reads meshes through the Assimp module: the bundled icosphere
+# fracture reads meshes through the Assimp importer: the bundled icosphere
 # (closed, 1280 triangles, textured glass) exported by Assimp's own exporter
 # to DirectX .x (text), COLLADA, ASCII FBX, binary FBX and 3DS, plus the text
 # .x re-encoded by in/x_binary.py as binary .x ("xof 0303bin 0032") and as

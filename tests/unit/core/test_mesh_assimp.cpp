@@ -1,4 +1,4 @@
-// Mesh formats read through the Assimp module (FBX, COLLADA, DirectX .x,
+// Mesh formats read through the Assimp importer (FBX, COLLADA, DirectX .x,
 // 3DS): files made at test time by Assimp's own exporter (assimp-utils'
 // `assimp export`) from an OBJ crackkit wrote, read back and compared with
 // the OBJ: triangles, closed, volume, UVs, normals, materials, node
@@ -6,11 +6,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include "crackkit/error.hpp"
 #include "crackkit/mesh.hpp"
@@ -276,4 +280,50 @@ TEST(MeshAssimp, Refusals) {
               none.rfind("nogeo.dae: not a readable dae file (Assimp: ", 0) == 0)
       << none;
   EXPECT_EQ(read_error(scratch("missing.x").string()), "missing.x: cannot open: No such file or directory");
+}
+
+// The importer is a process spawned fresh for each file: reading from a
+// program whose other threads allocate all the while (an engine; the fracture
+// tool hashes its target on another core) gives the same mesh every time. (A
+// fork() of the caller, as crackkit did first, deadlocked under ASan when a
+// thread held the allocator's lock at the fork.)
+TEST(MeshAssimp, ImportWhileOtherThreadsAllocate) {
+  const std::string fbx = assimp_export(source_obj(), "busy.fbx", "fbxa");
+  const Mesh first = read_mesh(fbx);
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> churn;
+  for (int t = 0; t < 3; ++t)
+    churn.emplace_back([&stop] {
+      while (!stop.load()) {
+        std::vector<std::unique_ptr<std::string>> v;
+        for (int i = 0; i < 64; ++i) v.push_back(std::make_unique<std::string>(100 + i, 'x'));
+      }
+    });
+  for (int k = 0; k < 12; ++k) {
+    const Mesh m = read_mesh(fbx);
+    EXPECT_EQ(m.positions, first.positions);
+    EXPECT_EQ(m.triangles, first.triangles);
+  }
+  stop = true;
+  for (std::thread& t : churn) t.join();
+}
+
+// The importer program missing, or some other program in its place.
+TEST(MeshAssimp, ImporterMissingOrForeign) {
+  const std::string fbx = assimp_export(source_obj(), "who.fbx", "fbxa");
+  struct Restore {
+    ~Restore() { ::unsetenv("CRACKKIT_ASSIMP_IMPORTER"); }
+  } restore;
+  ::setenv("CRACKKIT_ASSIMP_IMPORTER", "/nonexistent/crackkit-assimp-import", 1);
+  EXPECT_EQ(read_error(fbx),
+            "who.fbx: reading .fbx needs crackkit's Assimp importer, which cannot be found "
+            "(/nonexistent/crackkit-assimp-import: not found; set CRACKKIT_ASSIMP_IMPORTER to its path)");
+  ::setenv("CRACKKIT_ASSIMP_IMPORTER", "/bin/true", 1);  // exits 0, says nothing
+  EXPECT_EQ(read_error(fbx),
+            "who.fbx: not a readable fbx file (Assimp: the importer sent a malformed scene "
+            "(is /bin/true of this crackkit version?))");
+  ::setenv("CRACKKIT_ASSIMP_IMPORTER", "/bin/false", 1);
+  EXPECT_EQ(read_error(fbx), "who.fbx: not a readable fbx file (Assimp: the importer crashed (exit status 1))");
+  ::unsetenv("CRACKKIT_ASSIMP_IMPORTER");
+  EXPECT_EQ(read_mesh(fbx).triangles.size(), read_mesh(source_obj().string()).triangles.size());
 }
