@@ -34,6 +34,9 @@ find_package(OpenMesh CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# Bullet 3.24's BulletConfig.cmake gives relative paths: pkg-config instead.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 
 add_subdirectory(src)
 add_subdirectory(tools)

@@ -6,6 +6,7 @@ pkgs=(cmake ninja-build g++ pkg-config
   libopenimageio-dev openimageio-tools libopencv-core-dev libassimp-dev assimp-utils
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libopenmesh-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libjpeg62-turbo-dev libssl-dev
+  libbullet-dev
   libglfw3-dev libgl-dev libglew-dev xvfb xauth mesa-utils libosmesa6-dev
   libcli11-dev libgtest-dev libbenchmark-dev
   libimgui-dev)

@@ -66,6 +66,7 @@ crackkit_component(grow crackkit_core)
 crackkit_component(cells crackkit_core CGAL::CGAL)
 # fracture: placement, clipping, sealing, pieces.
 crackkit_component(fracture crackkit_cells crackkit_core CGAL::CGAL)
-# view: the viewer's logic that needs no window (camera, picking, simulation),
+# view: the viewer's logic that needs no window (camera, picking, Bullet's
+# rigid bodies),
 # so it can be unit-tested; the GLFW/OpenGL program is tools/crackview.
-crackkit_component(view crackkit_fracture crackkit_cells crackkit_core)
+crackkit_component(view crackkit_fracture crackkit_cells crackkit_core PkgConfig::BULLET)

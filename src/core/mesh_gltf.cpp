@@ -724,6 +724,8 @@ void write_gltf(const std::string& path, const std::vector<NamedMesh>& parts, co
     node.mesh = static_cast<int>(model.meshes.size()) - 1;
     const Vec3& tr = part.translation;
     if (tr.x != 0 || tr.y != 0 || tr.z != 0) node.translation = {tr.x, tr.y, tr.z};
+    if (part.rotation != std::array<double, 4>{0, 0, 0, 1})
+      node.rotation = {part.rotation[0], part.rotation[1], part.rotation[2], part.rotation[3]};
     if (part.extras.is_object() && !part.extras.empty()) node.extras = to_value(part.extras);
     model.nodes.push_back(node);
     scene.nodes.push_back(static_cast<int>(model.nodes.size()) - 1);
@@ -734,6 +736,7 @@ void write_gltf(const std::string& path, const std::vector<NamedMesh>& parts, co
   tinygltf::Buffer b;
   b.data = std::move(buf);
   model.buffers.push_back(std::move(b));
+  if (options.scene_extras.is_object() && !options.scene_extras.empty()) scene.extras = to_value(options.scene_extras);
   model.scenes.push_back(scene);
   model.defaultScene = 0;
 

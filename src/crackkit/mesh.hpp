@@ -74,6 +74,7 @@ struct NamedMesh {
   Mesh mesh;
   Json extras = Json::object();  // written into glTF node extras
   Vec3 translation;              // glTF node translation (mesh is relative to it)
+  std::array<double, 4> rotation{0, 0, 0, 1};  // glTF node rotation (x, y, z, w), applied before the translation
 };
 
 // Reads any supported format, chosen by extension. Throws Error(BadInput)
@@ -128,6 +129,8 @@ struct MeshWriteOptions {
   // output (texture copies), so that a caller whose later step fails can
   // remove them with its output. (A failed write removes them itself.)
   std::vector<std::string>* created = nullptr;
+  // glTF: the scene's extras (e.g. crackview's ground_y); ignored by OBJ.
+  Json scene_extras = Json::object();
 };
 void write_meshes(const std::string& path, const std::vector<NamedMesh>& parts, const MeshWriteOptions& options);
 

@@ -30,6 +30,7 @@ struct ScenePart {
   Vec3 velocity, angular_velocity;
   int colour_index = -1;       // >= 0: drawn in palette(colour_index), else by material
   bool dynamic = false;        // moves in the simulation
+  bool rest = false;           // the uncracked rest of a fractured target (source_volume -1)
 };
 
 struct SceneLine {
@@ -62,21 +63,36 @@ SceneObject load_scene_object(const std::string& path);
 // with no file and for tests that must not depend on bundled data.
 SceneObject demo_slab(int n = 16);
 
-// Spin given to a flying piece: a seeded random axis (Pcg32(seed, id)), rate
-// |v| / radius / 2, so faster and smaller pieces tumble more.
-Vec3 piece_spin(Vec3 velocity, double radius, uint64_t seed, int id);
-
 // Pieces of a fracture as a scene object (the pieces' meshes and velocities).
-SceneObject pieces_object(const FractureResult& r, const std::string& name, uint64_t seed);
+SceneObject pieces_object(const FractureResult& r, const std::string& name);
 
 // Where the ground is for an object: `drop` x its largest extent below its
 // lowest point (0: it rests on the ground; the viewer's default 0.25 holds
 // the object up so its pieces fall and scatter).
 double ground_height(const Bounds& b, double drop);
 
-// Fills a simulation with the parts (static parts become fixed bodies), the
-// ground at `ground_y`. Returns the body of each part.
-std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, uint64_t seed, double ground_y);
+// How the parts go into the simulation.
+struct SimSetup {
+  double ground_y = 0;
+  bool anchor_rest = false;           // the uncracked rest stays where it is (a wall held by the building)
+  std::optional<Vec3> impact;         // where the hit was: pieces spin from it
+  PhysicalMaterial material;          // density, friction, restitution of every piece
+};
+
+// Fills a simulation with the parts, one body each (static parts and an
+// anchored rest become fixed bodies), the ground at `ground_y`. A piece
+// flies off with its velocity v as if the blow's impulse m v had struck it
+// where it is nearest the impact (its hull's extreme point r towards the
+// impact, from its centre of mass): angular velocity I^-1 (r x m v).
+// Returns the body of each part.
+std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, const SimSetup& setup);
+
+// The simulated scene (crackview --save-scene), a .glb or .gltf: one node
+// per body in body order, named as its part, at its pose (the mesh about its
+// centre of mass; the node's rotation and translation the body's), node
+// extras {body, shape, fixed, asleep}; the scene's extras {ground_y (the
+// ground plane's height, y up), time}. `obj` is what filled the simulation.
+void write_simulated_scene(const std::string& path, const Simulation& sim, const SceneObject& obj);
 
 // The live Crack on a target object: impact picking, the pattern the
 // fracture would choose there (placed, for the preview), and the fracture.

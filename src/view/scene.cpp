@@ -80,6 +80,8 @@ SceneObject load_mesh_file(const std::string& path) {
         for (Vec3& v : sp.mesh.positions) v += p.translation;
       sp.velocity = *vec3_of(p.extras["velocity"]);
       sp.dynamic = true;
+      sp.rest = p.extras.contains("source_volume") && p.extras["source_volume"].is_number_integer() &&
+                p.extras["source_volume"].get<long long>() < 0;
       o.parts.push_back(std::move(sp));
     }
     o.summary = o.name + ": " + std::to_string(o.parts.size()) + " pieces, " + std::to_string(o.triangle_count()) +
@@ -259,16 +261,7 @@ SceneObject demo_slab(int n) {
   return o;
 }
 
-Vec3 piece_spin(Vec3 velocity, double radius, uint64_t seed, int id) {
-  Pcg32 rng(seed, 0x5eedULL + static_cast<uint64_t>(id));
-  // Uniform axis on the sphere (z uniform, angle uniform).
-  double z = rng.uniform(-1, 1), a = rng.uniform(0, 2 * M_PI), r = std::sqrt(std::max(0.0, 1 - z * z));
-  Vec3 axis{r * std::cos(a), r * std::sin(a), z};
-  double rate = length(velocity) / std::max(radius, 1e-9) * 0.5;
-  return axis * rate;
-}
-
-SceneObject pieces_object(const FractureResult& r, const std::string& name, uint64_t seed) {
+SceneObject pieces_object(const FractureResult& r, const std::string& name) {
   SceneObject o;
   o.name = name;
   o.kind = SceneKind::Pieces;
@@ -278,6 +271,7 @@ SceneObject pieces_object(const FractureResult& r, const std::string& name, uint
     sp.mesh = p.mesh;
     sp.velocity = p.velocity;
     sp.dynamic = true;
+    sp.rest = p.source_volume < 0;
     o.parts.push_back(std::move(sp));
   }
   o.summary = name + ": " + std::to_string(o.parts.size()) + " pieces, " + std::to_string(o.triangle_count()) +
@@ -291,21 +285,54 @@ double ground_height(const Bounds& b, double drop) {
   return b.lo.y - drop * std::max({d.x, d.y, d.z});
 }
 
-std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, uint64_t seed, double ground_y) {
+std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, const SimSetup& setup) {
   sim.clear();
-  sim.params().ground_y = ground_y;
+  sim.params().ground_y = setup.ground_y;
   std::vector<int> ids;
-  for (size_t i = 0; i < obj.parts.size(); ++i) {
-    const ScenePart& p = obj.parts[i];
-    BodyInit body = body_from_mesh(p.mesh);
+  for (const ScenePart& p : obj.parts) {
+    BodyInit body = body_from_mesh(p.mesh, setup.material.density);
+    body.friction = setup.material.friction;
+    body.restitution = setup.material.restitution;
+    body.fixed = !p.dynamic || (p.rest && setup.anchor_rest);
     body.velocity = p.velocity;
-    body.angular_velocity = p.dynamic ? (length(p.angular_velocity) > 0 ? p.angular_velocity
-                                                                         : piece_spin(p.velocity, body.radius, seed, static_cast<int>(i)))
-                                      : Vec3{};
-    body.fixed = !p.dynamic;
+    body.angular_velocity = p.angular_velocity;
+    if (!body.fixed && length(p.angular_velocity) == 0 && setup.impact && length(p.velocity) > 0) {
+      // The extreme point towards the impact (mesh vertices: the hull's are among them).
+      const Vec3 toward = *setup.impact - body.centre;
+      Vec3 r;
+      double best = -1e300;
+      for (const Vec3& v : p.mesh.positions)
+        if (double d = dot(v - body.centre, toward); d > best) best = d, r = v - body.centre;
+      // I^-1 L in the principal frame, L = r x m v.
+      const Vec3 l = rotate(Quat{body.principal.w, -body.principal.x, -body.principal.y, -body.principal.z},
+                            cross(r, p.velocity * body.mass));
+      body.angular_velocity =
+          rotate(body.principal, {l.x / body.inertia.x, l.y / body.inertia.y, l.z / body.inertia.z});
+    }
     ids.push_back(sim.add_body(body));
   }
   return ids;
+}
+
+void write_simulated_scene(const std::string& path, const Simulation& sim, const SceneObject& obj) {
+  std::vector<NamedMesh> nodes;
+  for (size_t i = 0; i < sim.size() && i < obj.parts.size(); ++i) {
+    const BodyInit& b = sim.body(i);
+    const BodyState& s = sim.state(i);
+    NamedMesh n;
+    n.name = obj.parts[i].name;
+    n.mesh = obj.parts[i].mesh;
+    for (Vec3& p : n.mesh.positions) p = p - b.centre;
+    n.translation = s.x;
+    n.rotation = {s.q.x, s.q.y, s.q.z, s.q.w};
+    n.extras = Json{{"body", i}, {"shape", shape_name(b.shape)}, {"fixed", b.fixed}, {"asleep", s.asleep}};
+    nodes.push_back(std::move(n));
+  }
+  MeshWriteOptions o;
+  o.header_comments = {"crackview simulated scene: " + std::to_string(nodes.size()) + " bodies at t = " +
+                       std::to_string(sim.time()) + " s"};
+  o.scene_extras = Json{{"ground_y", sim.params().ground_y}, {"time", sim.time()}};
+  write_meshes(path, nodes, o);
 }
 
 CrackSession::CrackSession(const SceneObject& target) {

@@ -44,7 +44,13 @@ int main(int argc, char** argv) {
                  "Ground plane below the object's lowest point, as a fraction of its largest extent (0: on the ground)")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
-  app.add_option("--seed", o.seed, "Seed for the pattern spin and the pieces' spin")->capture_default_str();
+  app.add_flag("--anchor-rest", o.anchor_rest,
+               "Keep the uncracked rest of the target in place (a wall held by its building); else it falls "
+               "unless the ground holds it");
+  app.add_option("--save-scene", o.save_scene,
+                 "After --time: write the simulated scene (one node per body at its pose, scene extras.ground_y) "
+                 "to this .glb or .gltf");
+  app.add_option("--seed", o.seed, "Seed for the pattern spin")->capture_default_str();
   app.add_option("--slab", o.slab, "Resolution N of the generated slab shown without FILE (4 N^2 + 8 N triangles)")
       ->check(CLI::Range(1, 4096))
       ->capture_default_str();

@@ -77,6 +77,8 @@ class Viewer {
   void set_impact(const SurfaceHit& hit);
   void refresh_preview();
   void do_crack();
+  SimSetup sim_setup(std::optional<Vec3> impact, const std::string& material) const;
+  void report_box_bodies() const;
   void reset();
   void frame_all();
   // frame
@@ -296,7 +298,8 @@ void Viewer::select(int i) {
   }
   frame_all();
   if (obj_->kind == SceneKind::Pieces) {
-    fill_simulation(sim_, *obj_, opt_.seed, ground_height(obj_->bounds(), opt_.drop));
+    fill_simulation(sim_, *obj_, sim_setup(std::nullopt, ""));
+    report_box_bodies();
     sim_target_ = 0;
     animating_ = true;
   }
@@ -370,12 +373,12 @@ void Viewer::do_crack() {
   }
   for (const auto& w : r.warnings) tool_.warn(w);
   batch_.destroy();
-  pieces_ = std::make_unique<SceneObject>(pieces_object(r, obj_->name + " (cracked)", opt_.seed));
+  pieces_ = std::make_unique<SceneObject>(pieces_object(r, obj_->name + " (cracked)"));
   std::vector<const Mesh*> meshes;
   for (const auto& p : pieces_->parts) meshes.push_back(&p.mesh);
   batch_ = upload_batch(meshes);
-  // The ground stays where it was drawn under the intact object.
-  fill_simulation(sim_, *pieces_, opt_.seed, ground_height(obj_->bounds(), opt_.drop));
+  fill_simulation(sim_, *pieces_, sim_setup(preview_->hit.point, library_->entries[preview_->entry].material));
+  report_box_bodies();
   sim_target_ = 0;
   animating_ = true;
   paused_ = false;
@@ -385,6 +388,24 @@ void Viewer::do_crack() {
   if (headless_ && !opt_.bench) tool_.info(std::to_string(r.pieces.size()) + " pieces" + took);
   // No timing in a screenshot: its bytes must not change from run to run.
   report(std::to_string(r.pieces.size()) + " pieces" + (headless_ && !opt_.bench ? "" : took), false);
+}
+
+// The ground stays where it was drawn under the intact object; the pieces
+// are of the library entry's material.
+SimSetup Viewer::sim_setup(std::optional<Vec3> impact, const std::string& material) const {
+  SimSetup s;
+  s.ground_y = ground_height(obj_->bounds(), opt_.drop);
+  s.anchor_rest = opt_.anchor_rest;
+  s.impact = impact;
+  s.material = physical_material(material);
+  return s;
+}
+
+// --verbose: the bodies that collide as boxes, and why.
+void Viewer::report_box_bodies() const {
+  for (size_t i = 0; i < sim_.size(); ++i)
+    if (sim_.body(i).shape == BodyShape::Box)
+      tool_.info("body " + std::to_string(i) + " collides as a box: " + sim_.body(i).why_box);
 }
 
 void Viewer::reset() {
@@ -681,6 +702,12 @@ void Viewer::run() {
     if (!opt_.library.empty()) check_not_same_file(opt_.library, opt_.screenshot);
     check_image_output(opt_.screenshot);
   }
+  if (!opt_.save_scene.empty()) {
+    const std::string ext = extension_lower(opt_.save_scene);
+    if (ext != "glb" && ext != "gltf") fail_usage("--save-scene " + opt_.save_scene + ": must end in .glb or .gltf");
+    for (const std::string& f : opt_.files) check_not_same_file(f, opt_.save_scene);
+    if (!opt_.screenshot.empty()) check_not_same_file(opt_.screenshot, opt_.save_scene);
+  }
   load_files();
   open_window();
   wireframe_ = opt_.wireframe;
@@ -709,6 +736,11 @@ void Viewer::run() {
     if (!opt_.bench) do_crack();
   }
   if (animating_ && opt_.time > 0) sim_.advance(opt_.time);
+  if (!opt_.save_scene.empty()) {
+    if (!animating_) fail_usage("--save-scene needs pieces: a pieces file, or --crack");
+    write_simulated_scene(opt_.save_scene, sim_, pieces_ ? *pieces_ : *obj_);
+    tool_.info("wrote " + opt_.save_scene);
+  }
   if (animating_) {
     // How far the pieces have gone apart (tests and --verbose read this).
     Bounds b = obj_->bounds();
@@ -722,10 +754,14 @@ void Viewer::run() {
 
   if (headless_ || opt_.bench) {
     int n = opt_.frames > 0 ? opt_.frames : (opt_.bench ? 120 : 3);
+    FrameStats physics;  // the simulation's share of each animated frame
     auto timed = [&](FrameStats& stats, bool animate) {
       for (int k = 0; k < n; ++k) {
         double t0 = now_s();
-        if (animate && animating_) sim_.advance(1.0 / 60.0);  // a fixed 60 Hz frame of simulation
+        if (animate && animating_) {
+          sim_.advance(1.0 / 60.0);  // a fixed 60 Hz frame of simulation: 4 steps
+          physics.ms.push_back((now_s() - t0) * 1000.0);
+        }
         one_frame(true);
         glFinish();
         stats.ms.push_back((now_s() - t0) * 1000.0);
@@ -769,6 +805,9 @@ void Viewer::run() {
         std::printf("animated_frame_ms mean %.3f median %.3f frames %zu\n", animated_frames.mean(),
                     animated_frames.median(), animated_frames.ms.size());
         std::printf("animated_over_static %.3f\n", animated_frames.median() / std::max(static_frames.median(), 1e-9));
+        std::printf("physics_frame_ms mean %.3f median %.3f (%ld Bullet steps of %.5f s per frame, %zu bodies)\n",
+                    physics.mean(), physics.median(), std::lround(1.0 / 60.0 / sim_.params().dt), sim_.params().dt,
+                    sim_.size());
         // The same pieces, frozen where they are: what the animation itself
         // costs (simulation + one matrix per piece) apart from the geometry.
         FrameStats frozen;

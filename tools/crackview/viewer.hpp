@@ -29,6 +29,8 @@ struct Options {
   bool bench = false;
   double speed = 1.0;
   double drop = 0.25;     // ground below the object, x its largest extent
+  bool anchor_rest = false;  // the uncracked rest stays in place
+  std::string save_scene;    // after --time: the simulated scene as glTF
   uint64_t seed = 1;
   int slab = 16;          // resolution of the generated slab (no FILE)
   int object = 0;         // which FILE is shown first

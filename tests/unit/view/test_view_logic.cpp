@@ -1,9 +1,13 @@
-// crackview's window-free logic: ray picking, the integrator, the camera.
+// crackview's window-free logic: ray picking, the rigid bodies, the camera.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "crackkit/bvh.hpp"
+#include "crackkit/json.hpp"
 #include "crackkit/view_math.hpp"
 #include "crackkit/view_sim.hpp"
 
@@ -127,36 +131,34 @@ TEST(ViewCamera, CentreRayAndFraming) {
   EXPECT_NEAR(cam.distance, 0.9 * d, 1e-12);
 }
 
-// Report appendix B: from rest, a piece has fallen 1/2 g t^2 at time t, to
-// within 1e-6, at every step before it touches the ground, whatever the step
-// size (the update is exact for constant acceleration).
-TEST(ViewSim, FreeFallIsHalfGTSquared) {
-  for (double dt : {1.0 / 240.0, 1.0 / 60.0, 0.013}) {
+// Bullet's semi-implicit Euler at a fixed step: from rest, a body has fallen
+// 1/2 g t (t + dt) after the steps that make t, dt/2 of a step ahead of the
+// exact 1/2 g t^2 (report appendix B), to float precision.
+TEST(ViewSim, FreeFallIsSemiImplicitEuler) {
+  for (double dt : {1.0 / 240.0, 1.0 / 60.0}) {
     SimParams p;
     p.dt = dt;
-    p.ground_y = -100;
+    p.ground_y = -1000;
     Simulation sim(p);
     BodyInit b = body_from_mesh(box({-0.1, 9.9, -0.1}, {0.1, 10.1, 0.1}));
     ASSERT_NEAR(b.centre.y, 10.0, 1e-12);
     sim.add_body(b);
     const double g = 9.81;
-    for (int k = 1; k <= 300; ++k) {
+    for (int k = 1; k <= 240; ++k) {
       sim.step();
-      double t = sim.time();
-      if (sim.state(0).grounded) break;  // touched the ground this step
-      double fallen = 10.0 - sim.state(0).x.y;
-      ASSERT_NEAR(fallen, 0.5 * g * t * t, 1e-6) << "dt " << dt << " step " << k;
+      const double t = sim.time(), fallen = 10.0 - sim.state(0).x.y;
+      ASSERT_NEAR(fallen, 0.5 * g * t * (t + dt), 2e-5 * (1 + fallen)) << "dt " << dt << " step " << k;
+      ASSERT_LE(std::abs(fallen - 0.5 * g * t * t), 0.5 * g * t * dt + 1e-4);
     }
-    // advance() with a partial last step lands on the same formula.
+    // advance() takes whole steps: the same T, the same state.
     sim.reset();
-    sim.advance(0.5 + dt / 3);
-    double t = 0.5 + dt / 3;
-    EXPECT_NEAR(10.0 - sim.state(0).x.y, 0.5 * g * t * t, 1e-6);
+    sim.advance(0.5);
+    EXPECT_NEAR(sim.time(), std::round(0.5 / dt) * dt, 1e-12);
   }
 }
 
-// With an initial velocity u the same holds: s = ut + 1/2 at^2, and spin
-// leaves the centre's path alone.
+// With an initial velocity the centre follows the same update, and spin
+// leaves it alone (no linear damping).
 TEST(ViewSim, ProjectileWithSpin) {
   SimParams p;
   p.ground_y = -1000;
@@ -166,50 +168,66 @@ TEST(ViewSim, ProjectileWithSpin) {
   b.angular_velocity = {0, 10, 3};
   sim.add_body(b);
   sim.advance(1.25);
-  double t = 1.25;
-  EXPECT_NEAR(sim.state(0).x.x, 2 * t, 1e-9);
-  EXPECT_NEAR(sim.state(0).x.y, 5 * t - 0.5 * 9.81 * t * t, 1e-6);
-  EXPECT_NEAR(sim.state(0).x.z, -1 * t, 1e-9);
+  const double t = sim.time();
+  EXPECT_NEAR(t, 1.25, 1e-12);
+  EXPECT_NEAR(sim.state(0).x.x, 2 * t, 1e-4);
+  EXPECT_NEAR(sim.state(0).x.y, 5 * t - 0.5 * 9.81 * t * (t + p.dt), 1e-3);
+  EXPECT_NEAR(sim.state(0).x.z, -1 * t, 1e-4);
+  EXPECT_GT(length(sim.state(0).w), 5.0);  // still spinning (a little angular damping)
 }
 
-// A piece dropped on the ground stops on it (never sinks through), comes to
-// rest, and a second run gives bit-identical states (fixed time step).
+// Lowest point of body i's mesh in the world.
+double lowest_point(const Simulation& sim, size_t i, const Mesh& m) {
+  double y = 1e300;
+  for (const Vec3& v : m.positions) y = std::min(y, transform_point(sim.model(i), v).y);
+  return y;
+}
+
+// Pieces dropped on the ground stop on it (never sink through), come to
+// rest and sleep; a second run, and a reset() run, give identical states.
 TEST(ViewSim, LandsAndRestsDeterministically) {
-  auto run = [] {
-    Simulation sim;
-    BodyInit b = body_from_mesh(box({-0.2, 1.0, -0.1}, {0.2, 1.05, 0.1}));
-    b.velocity = {1.0, 0, 0.3};
-    b.angular_velocity = {2, 1, 4};
-    sim.add_body(b);
-    BodyInit c = body_from_mesh(box({0.5, 0.5, -0.1}, {0.7, 0.6, 0.1}));
-    c.velocity = {-1, 2, 0};
-    sim.add_body(c);
+  const Mesh ma = box({-0.2, 1.0, -0.1}, {0.2, 1.05, 0.1}), mb = box({0.5, 0.5, -0.1}, {0.7, 0.6, 0.1});
+  auto run = [&](Simulation& sim) {
     double lowest = 1e300;
     for (int k = 0; k < 240 * 6; ++k) {
       sim.step();
-      for (size_t i = 0; i < sim.size(); ++i)
-        for (const Vec3& cp : sim.body(i).contact_points) {
-          Vec3 w = sim.state(i).x + rotate(sim.state(i).q, cp);
-          lowest = std::min(lowest, w.y);
-        }
+      lowest = std::min({lowest, lowest_point(sim, 0, ma), lowest_point(sim, 1, mb)});
     }
-    return std::make_pair(sim, lowest);
+    return lowest;
   };
-  auto [a, lowest] = run();
-  EXPECT_GT(lowest, -0.05);  // at most a step's worth of penetration
+  auto make = [&] {
+    Simulation sim;
+    BodyInit a = body_from_mesh(ma);
+    a.velocity = {1.0, 0, 0.3};
+    a.angular_velocity = {2, 1, 4};
+    sim.add_body(a);
+    BodyInit c = body_from_mesh(mb);
+    c.velocity = {-1, 2, 0};
+    sim.add_body(c);
+    return sim;
+  };
+  Simulation a = make();
+  const double lowest = run(a);
+  EXPECT_GT(lowest, -0.02);  // landing at 4 m/s: under 5 mm per step, undone by the next steps
   EXPECT_EQ(a.awake_count(), 0u);
-  for (size_t i = 0; i < a.size(); ++i) {
-    EXPECT_NEAR(a.state(i).x.y, a.body(i).half_extents.y, 0.06) << "resting on the ground";
-  }
-  auto [b, lowest2] = run();
+  EXPECT_NEAR(lowest_point(a, 0, ma), 0.0, 0.003) << "resting on the ground";
+  EXPECT_NEAR(lowest_point(a, 1, mb), 0.0, 0.003);
+  Simulation b = make();
+  run(b);
+  a.reset();
+  run(a);
+  Simulation c = make();
+  run(c);
   for (size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a.state(i).x, b.state(i).x);
     EXPECT_EQ(a.state(i).q.w, b.state(i).q.w);
+    EXPECT_EQ(c.state(i).x, b.state(i).x);
   }
 }
 
 // Two pieces flying at each other bounce apart instead of passing through;
-// two that touch at the start (neighbours in the intact object) do not.
+// two that touch at the start (neighbours in the intact object) do not push
+// each other away.
 TEST(ViewSim, PiecesCollideButNeighboursDoNotExplode) {
   SimParams p;
   p.gravity = {0, 0, 0};
@@ -230,8 +248,87 @@ TEST(ViewSim, PiecesCollideButNeighboursDoNotExplode) {
   touching.add_body(body_from_mesh(box({-0.2, -0.1, -0.1}, {0.0, 0.1, 0.1})));
   touching.add_body(body_from_mesh(box({0.0, -0.1, -0.1}, {0.2, 0.1, 0.1})));
   touching.advance(1.0);
-  EXPECT_EQ(length(touching.state(0).v), 0.0);
-  EXPECT_NEAR(touching.state(0).x.x, -0.1, 1e-12);
+  EXPECT_LT(length(touching.state(0).v), 1e-6);
+  EXPECT_NEAR(touching.state(0).x.x, -0.1, 1e-4);  // their contact at distance 0 (float) moves them by microns
+}
+
+// The mass properties of a box, moved and turned: its volume, centre and
+// inertia tensor, exactly (m/12 (b^2 + c^2), ...).
+TEST(ViewSim, MassPropertiesOfABox) {
+  Mesh m = box({1, 2, 3}, {1.4, 2.2, 3.1});  // 0.4 x 0.2 x 0.1
+  MassProperties mp = mass_properties(m);
+  EXPECT_NEAR(mp.volume, 0.008, 1e-15);
+  EXPECT_NEAR(length(mp.centre - Vec3{1.2, 2.1, 3.05}), 0.0, 1e-12);
+  const double v = 0.008;
+  EXPECT_NEAR(mp.inertia[0][0], v / 12 * (0.04 + 0.01), 1e-15);
+  EXPECT_NEAR(mp.inertia[1][1], v / 12 * (0.16 + 0.01), 1e-15);
+  EXPECT_NEAR(mp.inertia[2][2], v / 12 * (0.16 + 0.04), 1e-15);
+  EXPECT_NEAR(mp.inertia[0][1], 0.0, 1e-15);
+  // Turned 90 degrees about z: x and y swap their moments; the body's
+  // principal moments are the same three.
+  Mesh t = m;
+  for (Vec3& p : t.positions) p = Vec3{-p.y, p.x, p.z};
+  MassProperties tp = mass_properties(t);
+  EXPECT_NEAR(tp.inertia[0][0], mp.inertia[1][1], 1e-15);
+  EXPECT_NEAR(tp.inertia[1][1], mp.inertia[0][0], 1e-15);
+  BodyInit b = body_from_mesh(t, 1000);
+  EXPECT_NEAR(b.mass, 8.0, 1e-12);
+  std::vector<double> moments = {b.inertia.x, b.inertia.y, b.inertia.z};
+  std::sort(moments.begin(), moments.end());
+  EXPECT_NEAR(moments[0], 1000 * mp.inertia[0][0], 1e-5);
+  EXPECT_NEAR(moments[2], 1000 * mp.inertia[2][2], 1e-5);
+  EXPECT_EQ(b.shape, BodyShape::Hull);
+}
+
+// A ring collides as convex parts (its hull would fill the hole), a flat
+// sheet as a box, saying why; a box as its hull of 8 points.
+TEST(ViewSim, ShapeByHowGoodTheHullIs) {
+  // A square frame: an outer box minus an inner one, as 4 closed bars.
+  Mesh ring;
+  auto add = [&](const Mesh& m) {
+    const uint32_t o = static_cast<uint32_t>(ring.positions.size());
+    ring.positions.insert(ring.positions.end(), m.positions.begin(), m.positions.end());
+    for (auto t : m.triangles) ring.triangles.push_back({t[0] + o, t[1] + o, t[2] + o});
+  };
+  add(box({-1, 0, -1}, {1, 0.1, -0.8}));
+  add(box({-1, 0, 0.8}, {1, 0.1, 1}));
+  add(box({-1, 0, -0.8}, {-0.8, 0.1, 0.8}));
+  add(box({0.8, 0, -0.8}, {1, 0.1, 0.8}));
+  ring.tri_material.assign(ring.triangles.size(), 0);
+  ring.materials.push_back({});
+  const BodyInit r = body_from_mesh(ring);
+  EXPECT_EQ(r.shape, BodyShape::Compound);
+  EXPECT_GT(r.parts.size(), 2u);
+  EXPECT_LE(r.hull_volume, 1.2 * r.volume);  // the hole stays open
+  EXPECT_GE(r.hull_volume, r.volume * (1 - 1e-9));  // and the parts cover the ring
+  BodyInit cube = body_from_mesh(box({0, 0, 0}, {1, 1, 1}));
+  EXPECT_EQ(cube.shape, BodyShape::Hull);
+  ASSERT_EQ(cube.parts.size(), 1u);
+  EXPECT_EQ(cube.parts[0].size(), 8u);
+  // Shrunk by the margin, which Bullet adds back: the corner sits inside.
+  for (const Vec3& p : cube.parts[0]) EXPECT_NEAR(std::abs(p.x), 0.5 - cube.margin, 1e-4);  // Bullet shrinks in its integer grid
+  BodyInit sheet = body_from_mesh(grid(3));
+  EXPECT_EQ(sheet.shape, BodyShape::Box);
+  EXPECT_FALSE(sheet.why_box.empty());
+}
+
+// The bundled physical materials are data/materials/physics.json's.
+TEST(ViewSim, PhysicalMaterialsAreTheBundledFile) {
+  std::ifstream f(std::string(CRACKKIT_SOURCE_DIR) + "/data/materials/physics.json");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const Json j = Json::parse(ss.str());
+  ASSERT_EQ(j["format"], "crackkit.physics");
+  ASSERT_EQ(j["materials"].size(), physical_materials().size());
+  for (size_t i = 0; i < physical_materials().size(); ++i) {
+    const PhysicalMaterial& m = physical_materials()[i];
+    EXPECT_EQ(j["materials"][i]["name"], m.name);
+    EXPECT_EQ(j["materials"][i]["density"].get<double>(), m.density);
+    EXPECT_EQ(j["materials"][i]["friction"].get<double>(), m.friction);
+    EXPECT_EQ(j["materials"][i]["restitution"].get<double>(), m.restitution);
+  }
+  EXPECT_EQ(physical_material("glass").density, 2500);
+  EXPECT_EQ(physical_material("unobtainium").name, "default");
 }
 
 // The model matrix maps the mesh's own coordinates: identity at the start,
@@ -244,8 +341,8 @@ TEST(ViewSim, ModelMatrixFollowsTheBody) {
   b.angular_velocity = {0, 0, 3};
   sim.add_body(b);
   Mat4 m0 = sim.model(0);
-  for (int i = 0; i < 16; ++i) EXPECT_NEAR(m0.m[i], Mat4::identity().m[i], 1e-15);
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(m0.m[i], Mat4::identity().m[i], 1e-6);
   sim.advance(0.3);
   Vec3 c = transform_point(sim.model(0), b.centre);
-  EXPECT_NEAR(length(c - sim.state(0).x), 0.0, 1e-12);
+  EXPECT_NEAR(length(c - sim.state(0).x), 0.0, 1e-9);
 }
