@@ -3,11 +3,11 @@
 // Houdini simulate their fractures. Each piece is a rigid body with the mass,
 // centre of mass and inertia tensor of its own closed mesh (exact polyhedral
 // integrals, Mirtich 1996), colliding as its convex hull, or, where the hull
-// is poor (a ring around a hole, a curved shard of a plate: the hull would
-// fill the hole or the hollow), as a compound of convex parts: the hulls of
-// the piece cut by a grid, refined until they exceed the piece's volume by
-// under 10% (at most 64 parts); a flat or tiny piece whose hull cannot be
-// built is a box. A static plane is the ground. The world advances in fixed steps
+// is poor (50% over the piece's volume: a ring around a hole, a bowl's rest:
+// the hull would fill the hole or the hollow), as a compound of convex parts:
+// the hulls of the piece cut by a grid, refined until they exceed the
+// piece's volume by under 10% (at most 32 parts); a flat or tiny piece whose
+// hull cannot be built is a box. A static plane is the ground. The world advances in fixed steps
 // (1/240 s): the same bodies give the same trajectories, every run. Bullet's
 // semi-implicit Euler makes a body from rest fall 1/2 g t (t + dt) by time t,
 // dt/2 of a step ahead of the exact 1/2 g t^2 (report appendix B); at
@@ -145,7 +145,7 @@ MassProperties mass_properties(const Mesh& m);
 // A body for a piece mesh: mass = density x volume with the inertia of the
 // solid (open meshes: density x area x 0.01 and the inertia of the box
 // around them), the collision shape as the header says (the hull unless its
-// volume exceeds 1.1x the piece's, then convex parts; a box when the hull is
+// volume exceeds 1.5x the piece's, then convex parts; a box when the hull is
 // flat or tiny).
 BodyInit body_from_mesh(const Mesh& m, double density = 1000.0);
 

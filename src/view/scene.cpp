@@ -7,6 +7,7 @@
 #include "crackkit/files.hpp"
 #include "crackkit/image.hpp"
 #include "crackkit/json.hpp"
+#include "crackkit/parallel.hpp"
 #include "crackkit/repair.hpp"
 #include "crackkit/rng.hpp"
 #include "crackkit/view_scene.hpp"
@@ -288,9 +289,12 @@ double ground_height(const Bounds& b, double drop) {
 std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, const SimSetup& setup) {
   sim.clear();
   sim.params().ground_y = setup.ground_y;
-  std::vector<int> ids;
-  for (const ScenePart& p : obj.parts) {
-    BodyInit body = body_from_mesh(p.mesh, setup.material.density);
+  // The bodies' shapes on every core (each independent), added in part order.
+  std::vector<BodyInit> bodies(obj.parts.size());
+  parallel_for(obj.parts.size(), 0, [&](size_t i, unsigned) {
+    const ScenePart& p = obj.parts[i];
+    BodyInit& body = bodies[i];
+    body = body_from_mesh(p.mesh, setup.material.density);
     body.friction = setup.material.friction;
     body.restitution = setup.material.restitution;
     body.fixed = !p.dynamic || (p.rest && setup.anchor_rest);
@@ -309,8 +313,9 @@ std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, const 
       body.angular_velocity =
           rotate(body.principal, {l.x / body.inertia.x, l.y / body.inertia.y, l.z / body.inertia.z});
     }
-    ids.push_back(sim.add_body(body));
-  }
+  });
+  std::vector<int> ids;
+  for (const BodyInit& b : bodies) ids.push_back(sim.add_body(b));
   return ids;
 }
 

@@ -78,10 +78,12 @@ struct ConvexPart {
 // its principal axes, each the hull of the solid within one cell that the
 // surface crosses (its surface clipped to the cell, and the cell's corners
 // inside the solid); cells wholly inside are left out (nothing reaches them
-// but through a part). The grid is refined (1, 2, 3, 4, 6, 8, 12 cells along
-// the longest axis, cubic cells) until the hulls exceed the solid's volume
-// by under 10% (a plain hull when it does at once), and never beyond 64
-// parts (the best grid then). Open meshes (volume 0): their hull.
+// but through a part). The plain hull unless it exceeds the solid by 50% or
+// more (a curved shard's hull is a fair likeness; a ring's fills its hole);
+// then the grid is refined (2, 4, 6, 8, 12 cells along the longest axis,
+// cubic cells) until the parts exceed the solid's volume by under 10%, and
+// never beyond 32 parts (the best grid then). Open meshes (volume 0): their
+// hull.
 std::vector<ConvexPart> convex_parts(const Mesh& m, Vec3 centre, const Quat& principal, double volume, double margin) {
   const Quat to_body{principal.w, -principal.x, -principal.y, -principal.z};
   std::vector<Vec3> p(m.positions.size());
@@ -92,11 +94,10 @@ std::vector<ConvexPart> convex_parts(const Mesh& m, Vec3 centre, const Quat& pri
   }
   const Vec3 ext = hi - lo;
   const double longest = std::max({ext.x, ext.y, ext.z});
-  std::vector<ConvexPart> best;
+  std::vector<std::vector<double>> best;
   double best_ratio = 1e300;
-  const size_t max_parts = 64;
-  const double good = 1.1;
-  for (int s : {1, 2, 3, 4, 6, 8, 12}) {
+  const size_t max_parts = 32;
+  for (int s : {1, 2, 4, 6, 8, 12}) {
     const double cell = longest / s;
     int n[3];
     for (int k = 0; k < 3; ++k) n[k] = std::max(1, int(std::ceil(ext[k] / cell - 1e-9)));
@@ -157,27 +158,33 @@ std::vector<ConvexPart> convex_parts(const Mesh& m, Vec3 centre, const Quat& pri
                 }
           }
         }
-    std::vector<ConvexPart> parts;
+    std::vector<std::vector<double>> parts;  // the cells' points whose hull has volume
     double total = 0;
-    for (const auto& q : pts) {
+    for (auto& q : pts) {
       btConvexHullComputer h;
       const double v = hull_of(q, h, 0);
       if (!(v > 1e-12 * longest * longest * longest)) continue;  // a flat sliver of surface in a corner
-      ConvexPart part;
-      part.volume = v;
-      btConvexHullComputer shrunk;  // Bullet's margin grows it back
-      const btConvexHullComputer& use = hull_of(q, shrunk, margin) > 0 ? shrunk : h;
-      for (int i = 0; i < use.vertices.size(); ++i)
-        part.points.push_back(rotate(principal, Vec3{use.vertices[i].x(), use.vertices[i].y(), use.vertices[i].z()}));
       total += v;
-      parts.push_back(std::move(part));
+      parts.push_back(std::move(q));
     }
     if (parts.empty() || parts.size() > max_parts) break;
     const double ratio = volume > 0 ? total / volume : 1.0;
     if (ratio < best_ratio) best_ratio = ratio, best = std::move(parts);
-    if (best_ratio <= good) break;
+    // The plain hull unless it is poor (a hole, a crater, a hollow); parts
+    // then until they are good.
+    if (best_ratio <= (s == 1 ? 1.5 : 1.1)) break;
   }
-  return best;
+  std::vector<ConvexPart> out;
+  for (const auto& q : best) {
+    btConvexHullComputer h, shrunk;  // shrunk by the margin, which Bullet adds back
+    ConvexPart part;
+    part.volume = hull_of(q, h, 0);
+    const btConvexHullComputer& use = hull_of(q, shrunk, margin) > 0 ? shrunk : h;
+    for (int i = 0; i < use.vertices.size(); ++i)
+      part.points.push_back(rotate(principal, Vec3{use.vertices[i].x(), use.vertices[i].y(), use.vertices[i].z()}));
+    out.push_back(std::move(part));
+  }
+  return out;
 }
 }  // namespace
 
