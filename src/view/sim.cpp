@@ -80,7 +80,7 @@ struct ConvexPart {
 // inside the solid); cells wholly inside are left out (nothing reaches them
 // but through a part). The plain hull unless it exceeds the solid by 50% or
 // more (a curved shard's hull is a fair likeness; a ring's fills its hole);
-// then the grid is refined (2, 4, 6, 8, 12 cells along the longest axis,
+// then the grid is refined (2, 3, 4, 6, 8, 12 cells along the longest axis,
 // cubic cells) until the parts exceed the solid's volume by under 10%, and
 // never beyond 32 parts (the best grid then). Open meshes (volume 0): their
 // hull.
@@ -97,7 +97,7 @@ std::vector<ConvexPart> convex_parts(const Mesh& m, Vec3 centre, const Quat& pri
   std::vector<std::vector<double>> best;
   double best_ratio = 1e300;
   const size_t max_parts = 32;
-  for (int s : {1, 2, 4, 6, 8, 12}) {
+  for (int s : {1, 2, 3, 4, 6, 8, 12}) {
     const double cell = longest / s;
     int n[3];
     for (int k = 0; k < 3; ++k) n[k] = std::max(1, int(std::ceil(ext[k] / cell - 1e-9)));
