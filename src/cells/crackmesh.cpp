@@ -348,6 +348,78 @@ void draw_pattern_png(const LoftedPattern& p, const std::string& path, double ex
   cv.save_png(path);
 }
 
+std::string pattern_json_path(const std::string& obj, const std::string& json) {
+  if (obj == "-") fail_usage("-o: the pattern OBJ must be a file (PATTERN.json names it)");
+  if (extension_lower(obj) != "obj") fail_usage("-o: " + obj + ": the pattern is written as OBJ; name it .obj");
+  std::string json_path = json;
+  if (json_path.empty()) json_path = fs::path(obj).replace_extension(".json").string();
+  if (json_path == obj) fail_usage("--json: the side file would overwrite the OBJ (" + obj + ")");
+  return json_path;
+}
+
+void check_pattern_side_file(const std::string& json_path) {
+  // The side file's default name (PATTERN.obj -> PATTERN.json) may be some
+  // other stage's file: overwrite only an earlier pattern.
+  std::error_code ec;
+  if (fs::exists(json_path, ec)) {
+    std::string fmt;
+    try {
+      Json old = parse_json(read_file(json_path), json_path);
+      if (old.is_object() && old.contains("format") && old["format"].is_string()) fmt = old["format"].get<std::string>();
+    } catch (const Error&) {
+    }
+    if (fmt != "crackkit.pattern")
+      fail_usage(json_path + " exists and is not a crackkit.pattern file" + (fmt.empty() ? "" : " (it is " + fmt + ")") +
+                 "; refusing to overwrite it (give --json)");
+  }
+}
+
+std::string pattern_relative(const std::string& json_path, const std::string& p) {
+  if (p == "-") return "-";
+  const fs::path json_dir = fs::absolute(json_path).lexically_normal().parent_path();
+  return fs::absolute(p).lexically_normal().lexically_proximate(json_dir).generic_string();
+}
+
+void write_pattern(const LoftedPattern& lp, Json pj, const std::vector<std::string>& header, const std::string& obj_path,
+                   const std::string& json_path) {
+  const std::string obj = pattern_obj_bytes(lp, header);
+  pj["obj"] = pattern_relative(json_path, obj_path);
+  pj["obj_sha256"] = sha256_hex(obj);
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const Vec3& v : lp.vertices)
+    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], v[c]), hi[c] = std::max(hi[c], v[c]);
+  pj["extent"] = {{"min", Json::array({lo.x, lo.y, lo.z})}, {"max", Json::array({hi.x, hi.y, hi.z})}};
+  Json vols = Json::array();
+  double total = 0;
+  for (const auto& v : lp.volumes) {
+    vols.push_back({{"id", v.id},
+                    {"triangles", Json::array({static_cast<long long>(v.first), static_cast<long long>(v.count)})},
+                    {"volume", v.volume},
+                    {"centroid", Json::array({v.centroid.x, v.centroid.y, v.centroid.z})},
+                    {"top_area", v.top_area},
+                    {"neighbours", v.neighbours},
+                    {"outside", v.outside}});
+    total += v.volume;
+  }
+  pj["volumes"] = vols;
+  pj["total_volume"] = total;
+  pj["stats"] = {{"vertices", static_cast<long long>(lp.vertices.size())},
+                 {"triangles", static_cast<long long>(lp.triangles.size())},
+                 {"wall_triangles", static_cast<long long>(lp.wall_triangles)},
+                 {"wall_triangles_unique", static_cast<long long>(lp.unique_wall_triangles)},
+                 {"cap_triangles", static_cast<long long>(lp.cap_triangles)}};
+  const std::string pattern = dump_canonical(pj);
+  // The OBJ first, PATTERN.json (which names it) last; remove the OBJ if the second write fails.
+  write_file_atomic(obj_path, obj);
+  try {
+    write_file_atomic(json_path, pattern);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(obj_path, ec);
+    throw;
+  }
+}
+
 void run_crackmesh(const MeshOptions& o) {
   if (o.library) {
     if (o.inputs.empty()) fail_usage("--library needs at least one PATTERN.json");
@@ -357,30 +429,11 @@ void run_crackmesh(const MeshOptions& o) {
     return;
   }
   if (o.inputs.size() != 1) fail_usage("give exactly one CELLS.json (or --library with PATTERN.json files)");
-  if (o.output == "-") fail_usage("-o: the pattern OBJ must be a file (PATTERN.json names it)");
-  if (extension_lower(o.output) != "obj") fail_usage("-o: " + o.output + ": the pattern is written as OBJ; name it .obj");
   const std::string& input = o.inputs[0];
-  std::string json_path = o.json;
-  if (json_path.empty()) json_path = fs::path(o.output).replace_extension(".json").string();
-  if (json_path == o.output) fail_usage("--json: the side file would overwrite the OBJ (" + o.output + ")");
+  const std::string json_path = pattern_json_path(o.output, o.json);
   check_not_same_file(input, o.output);
   check_not_same_file(input, json_path);
-  {
-    // The side file's default name (PATTERN.obj -> PATTERN.json) may be some
-    // other stage's file: overwrite only an earlier pattern.
-    std::error_code ec;
-    if (fs::exists(json_path, ec)) {
-      std::string fmt;
-      try {
-        Json old = parse_json(read_file(json_path), json_path);
-        if (old.is_object() && old.contains("format") && old["format"].is_string()) fmt = old["format"].get<std::string>();
-      } catch (const Error&) {
-      }
-      if (fmt != "crackkit.pattern")
-        fail_usage(json_path + " exists and is not a crackkit.pattern file" + (fmt.empty() ? "" : " (it is " + fmt + ")") +
-                   "; refusing to overwrite it (give --json)");
-    }
-  }
+  check_pattern_side_file(json_path);
   const std::string file = display_name(input);
   std::string bytes = read_file(input);
   Json j = parse_json(bytes, file);
@@ -470,11 +523,7 @@ void run_crackmesh(const MeshOptions& o) {
   const size_t lofted_layers = best.lofted_layers;
   const SimplifyStats& simp = best.simp;
 
-  const fs::path json_dir = fs::absolute(json_path).lexically_normal().parent_path();
-  auto rel = [&](const std::string& p) {
-    if (p == "-") return std::string("-");
-    return fs::absolute(p).lexically_normal().lexically_proximate(json_dir).generic_string();
-  };
+  auto rel = [&](const std::string& p) { return pattern_relative(json_path, p); };
   const std::string in_sha = sha256_hex(bytes);
   std::vector<std::string> header = {
       "crackkit pattern: one closed volume per object, pattern space (impact at the origin, y = -rows,",
@@ -482,11 +531,8 @@ void run_crackmesh(const MeshOptions& o) {
       "generator: " + make_header("x", 1, "crackmesh")["generator"].get<std::string>(),
       "source: " + rel(input) + " sha256 " + in_sha,
   };
-  const std::string obj = pattern_obj_bytes(lp, header);
 
   Json pj = make_header("crackkit.pattern", 1, "crackmesh");
-  pj["obj"] = rel(o.output);
-  pj["obj_sha256"] = sha256_hex(obj);
   pj["source"] = {{"cells", rel(input)}, {"sha256", in_sha}};
   auto info = [&](const char* k, Json dflt) { return d.info.contains(k) ? d.info[k] : dflt; };
   pj["texture"] = info("texture", "unknown");
@@ -519,40 +565,8 @@ void run_crackmesh(const MeshOptions& o) {
                     {"points_after", static_cast<long long>(simp.points_after)},
                     {"refused", static_cast<long long>(simp.refused)},
                     {"max_deviation", simp.max_deviation}};
-  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (const Vec3& v : lp.vertices)
-    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], v[c]), hi[c] = std::max(hi[c], v[c]);
-  pj["extent"] = {{"min", Json::array({lo.x, lo.y, lo.z})}, {"max", Json::array({hi.x, hi.y, hi.z})}};
-  Json vols = Json::array();
-  double total = 0;
-  for (const auto& v : lp.volumes) {
-    vols.push_back({{"id", v.id},
-                    {"triangles", Json::array({static_cast<long long>(v.first), static_cast<long long>(v.count)})},
-                    {"volume", v.volume},
-                    {"centroid", Json::array({v.centroid.x, v.centroid.y, v.centroid.z})},
-                    {"top_area", v.top_area},
-                    {"neighbours", v.neighbours},
-                    {"outside", v.outside}});
-    total += v.volume;
-  }
-  pj["volumes"] = vols;
-  pj["total_volume"] = total;
-  pj["stats"] = {{"vertices", static_cast<long long>(lp.vertices.size())},
-                 {"triangles", static_cast<long long>(lp.triangles.size())},
-                 {"wall_triangles", static_cast<long long>(lp.wall_triangles)},
-                 {"wall_triangles_unique", static_cast<long long>(lp.unique_wall_triangles)},
-                 {"cap_triangles", static_cast<long long>(lp.cap_triangles)}};
-  const std::string pattern = dump_canonical(pj);
   if (!o.debug_png.empty()) draw_pattern_png(lp, o.debug_png);
-  // The OBJ first, PATTERN.json (which names it) last; remove the OBJ if the second write fails.
-  write_file_atomic(o.output, obj);
-  try {
-    write_file_atomic(json_path, pattern);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(o.output, ec);
-    throw;
-  }
+  write_pattern(lp, std::move(pj), header, o.output, json_path);
 }
 
 }  // namespace crackkit

@@ -77,6 +77,22 @@ void run_crackmesh(const MeshOptions& o);
 // OBJ bytes of a lofted pattern (deterministic; shortest round-trip numbers).
 std::string pattern_obj_bytes(const LoftedPattern& p, const std::vector<std::string>& header);
 
+// The pattern's output paths, as crackmesh and crackgen check them: the OBJ
+// must be a file named .obj; PATTERN.json defaults to its name with .json and
+// may not be the OBJ. Returns PATTERN.json's path; throws Error(Usage).
+std::string pattern_json_path(const std::string& obj, const std::string& json);
+// Refuses (Error(Usage)) to overwrite an existing side file that is not a crackkit.pattern.
+void check_pattern_side_file(const std::string& json_path);
+// `path` relative to PATTERN.json's folder, as PATTERN.json names files.
+std::string pattern_relative(const std::string& json_path, const std::string& path);
+// Writes the pattern OBJ and PATTERN.json (docs/format-cells.md): `pj` holds
+// the stage's own fields (header, texture, material, depth, layer_depths, ...);
+// obj, obj_sha256, extent, volumes, total_volume and stats are added from lp.
+// The OBJ first, PATTERN.json last, both atomically; the OBJ is removed when
+// PATTERN.json cannot be written.
+void write_pattern(const LoftedPattern& lp, Json pj, const std::vector<std::string>& header, const std::string& obj_path,
+                   const std::string& json_path);
+
 // library.json over the given PATTERN.json files: entries sorted by texture,
 // material, impact v then u; paths relative to library.json's folder. Each
 // pattern is read (read_pattern) and must be valid.
