@@ -64,6 +64,9 @@ install(TARGETS crackkit_assimp_import RUNTIME DESTINATION lib/crackkit)
 crackkit_component(grow crackkit_core)
 # cells: enclose, volumize (CGAL arrangements), mesh (CGAL CDT), library.
 crackkit_component(cells crackkit_core CGAL::CGAL)
+# gen: crackgen's pattern generators (3D Voronoi by exact clipping; the
+# planar modes through the cells stages' arrangement and loft).
+crackkit_component(gen crackkit_cells crackkit_core CGAL::CGAL)
 # fracture: placement, clipping, sealing, pieces.
 crackkit_component(fracture crackkit_cells crackkit_core CGAL::CGAL)
 # view: the viewer's logic that needs no window (camera, picking, simulation),

@@ -17,6 +17,7 @@ endfunction()
 crackkit_unit_tests(core crackkit_core)
 crackkit_unit_tests(grow crackkit_grow)
 crackkit_unit_tests(cells crackkit_cells)
+crackkit_unit_tests(gen crackkit_gen crackkit_fracture)
 crackkit_unit_tests(fracture crackkit_fracture)
 crackkit_unit_tests(view crackkit_view)
 

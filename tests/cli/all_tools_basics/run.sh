@@ -1,7 +1,7 @@
 # Every binary answers --help (exit 0, exit codes listed, on stdout), --version
 # (exit 0, "NAME VERSION"), and refuses an unknown option with exit 2 and a
 # "NAME: error: usage: ..." line on stderr, writing nothing to stdout.
-for t in crackgrow cracklayer crackenclose crackvolumize crackmesh fracture crackview crackdiff crackdata; do
+for t in crackgrow cracklayer crackenclose crackvolumize crackmesh crackgen fracture crackview crackdiff crackdata; do
   out=$($t --help 2>/dev/null); rc=$?
   [ $rc -eq 0 ] || echo "$t --help: exit $rc"
   grep -q '^Exit codes:' <<<"$out" || echo "$t --help: no exit codes listed"
