@@ -1,8 +1,9 @@
 // crackgen's generators in process (issue 16): the time to make each mode's
 // pattern, from options to the closed volumes ready to write (Voronoi cells
 // by exact clipping; the planar modes' graph, arrangement and loft; cutout
-// including the bitmap's read). Counters: cells, triangles, and ms per
-// pattern. Figures only, no targets; bench/run.sh writes them under OUTDIR.
+// including the bitmap's read): the Time column, ms per pattern; counters:
+// cells, triangles. Figures only, no targets; bench/run.sh writes them
+// under OUTDIR.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -17,7 +18,6 @@ namespace {
 void report(benchmark::State& st, const LoftedPattern& lp) {
   st.counters["cells"] = static_cast<double>(lp.volumes.size());
   st.counters["triangles"] = static_cast<double>(lp.triangles.size());
-  st.counters["ms"] = benchmark::Counter(1e-3, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_Voronoi(benchmark::State& st) {
