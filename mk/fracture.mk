@@ -6,10 +6,11 @@
 #
 # Pattern choice: --texture picks the library entries grown on that texture
 # (plate.png for the plate, bowl.png for the bowl; the cup takes any entry, the
-# nearest to the hit's UV). The impact is a ray from above (the meshes are y-up).
+# nearest to the hit's UV; the box: crackgen's Voronoi entry, gen_voronoi). The
+# impact is a ray from above (the meshes are y-up).
 FRACTURE_LIBRARY ?= $(OUT)/lib/library.json
 FRACTURE_OPTS    ?= --seed 1
-FRACTURE_DEMO    := plate bowl cup
+FRACTURE_DEMO    := plate bowl cup $(if $(filter voronoi,$(LIB_GEN)),box)
 
 FRACTURE_plate_RAY     ?= 0.12,2,0.08,0,-1,0
 FRACTURE_plate_TEXTURE ?= plate
@@ -17,6 +18,9 @@ FRACTURE_bowl_RAY      ?= 0.1,2,-0.06,0,-1,0
 FRACTURE_bowl_TEXTURE  ?= bowl
 FRACTURE_cup_RAY       ?= 2,0.1,0.05,-1,0,0
 FRACTURE_cup_TEXTURE   ?=
+# The box breaks with crackgen's 3D Voronoi entry (mk/library.mk LIB_GEN).
+FRACTURE_box_RAY       ?= 0.05,2,0.03,0,-1,0
+FRACTURE_box_TEXTURE   ?= gen_voronoi
 
 .PHONY: demo fracture-demo
 demo: fracture-demo

@@ -4,7 +4,8 @@
 # One entry per texture x material x impact:
 #   every texture in data/textures with the default material (glass), plus the
 #   other materials (ceramic, stone, wood) for fig35 and radial;
-#   5 impacts each: the centre and the centres of the four quadrants (report §4.4.1).
+#   5 impacts each: the centre and the centres of the four quadrants (report §4.4.1);
+#   and crackgen's patterns (LIB_GEN, below).
 # Each entry is its own folder, $(OUT)/lib/<texture>/<material>/<impact>/, with
 # every stage's file: grow.json -> layers.json -> pslg.json -> cells.json ->
 # pattern.obj + pattern.json (+ debug PNGs of the last three). The rules are
@@ -53,6 +54,26 @@ endef
 
 $(foreach t,$(LIB_TEXTURES),$(foreach i,$(LIB_IMPACTS),$(eval $(call lib_entry,$t,$(LIB_MATERIAL),$i))))
 $(foreach t,$(filter $(LIB_TEXTURES),$(LIB_MORE_TEXTURES)),$(foreach m,$(LIB_MORE_MATERIALS),$(foreach i,$(LIB_IMPACTS),$(eval $(call lib_entry,$t,$m,$i)))))
+
+# crackgen's entries (docs/crackgen.md): patterns made without a texture, each
+# listed as texture gen_<mode> with its material at the centre impact (c), in
+# $(LIB_DIR)/gen_<mode>/<material>/c/. Names sort after the textures', so an
+# entry of a texture still wins a tie at the same impact.
+LIB_GEN             ?= voronoi radial slice
+LIB_GEN_voronoi     ?= --material stone --cells 20 --seed 1
+LIB_GEN_radial      ?= --material glass --spokes 8 --rings 3 --seed 1
+LIB_GEN_slice       ?= --material wood --cells 6 --noise 0.2 --frequency 2 --seed 1
+
+# $(call lib_gen_entry,MODE,MATERIAL)
+define lib_gen_entry
+LIB_PATTERNS += $(LIB_DIR)/gen_$1/$2/c/pattern.json
+
+$(LIB_DIR)/gen_$1/$2/c/pattern.obj $(LIB_DIR)/gen_$1/$2/c/pattern.json &: $(BIN)/crackgen
+	@mkdir -p $$(@D)
+	$(BIN)/crackgen $1 -q -o $$(@D)/pattern.obj --json $$(@D)/pattern.json --name gen_$1 --impact $(LIB_UV_c) \
+	  $(LIB_GEN_$1) $(if $(filter 1,$(LIB_DEBUG_PNG)),--debug-png $$(@D)/pattern.png)
+endef
+$(foreach g,$(LIB_GEN),$(eval $(call lib_gen_entry,$g,$(word 2,$(LIB_GEN_$g)))))
 
 # library.json: every entry, sorted (texture, material, v, u), paths relative to it.
 $(LIB_DIR)/library.json: $(LIB_PATTERNS) $(BIN)/crackmesh

@@ -173,7 +173,8 @@ TEST(LibraryEntries, RectExtendAndOneLayer) {
 
 // The library `make lib` ships, built here by its own rules (mk/library.mk,
 // debug pictures off): every entry is a valid pattern whose walls are within
-// crackmesh's default wall budget (stats.wall_triangles, as the OBJ has them).
+// crackmesh's default wall budget (stats.wall_triangles, as the OBJ has them),
+// crackgen's entries too.
 TEST(LibraryEntries, ShippedLibraryIsLean) {
   fs::path out = scratch() / "shipped";
   std::string cmd = "make --no-print-directory -s -j2 -C " + std::string(CRACKKIT_SOURCE_DIR) +
@@ -183,19 +184,27 @@ TEST(LibraryEntries, ShippedLibraryIsLean) {
   Library lib = read_library((out / "lib" / "library.json").string());
   ASSERT_GE(lib.entries.size(), 75u);
   std::vector<long long> walls;
+  int generated = 0;
   for (const LibraryEntry& e : lib.entries) {
     Json j = parse_json(read_file(e.pattern), e.pattern);
     const long long w = j["stats"]["wall_triangles"].get<long long>();
     EXPECT_LE(w, static_cast<long long>(kDefaultWallBudget)) << e.pattern;
-    // Layer k is routed on mip level k at most, and simplified at 2^k times the tolerance.
-    const double deepest = std::ldexp(1.0, static_cast<int>(j["layer_depths"].size()) - 1);
-    EXPECT_LE(j["simplify"]["max_deviation"].get<double>(), j["simplify"]["tolerance"].get<double>() * deepest)
-        << e.pattern;
+    // Layer k is routed on mip level k at most, and simplified at 2^k times the tolerance
+    // (crackmesh's entries; crackgen's, LIB_GEN, simplify no grid paths).
+    const std::string generator = j["generator"].get<std::string>();
+    if (generator.rfind("crackgen ", 0) == 0) {
+      ++generated;
+    } else {
+      const double deepest = std::ldexp(1.0, static_cast<int>(j["layer_depths"].size()) - 1);
+      EXPECT_LE(j["simplify"]["max_deviation"].get<double>(), j["simplify"]["tolerance"].get<double>() * deepest)
+          << e.pattern;
+    }
     walls.push_back(w);
     Pattern p = read_pattern(e.pattern);
     EXPECT_EQ(p.wall_triangles, w) << e.pattern;
     for (const PatternVolume& v : p.volumes) EXPECT_TRUE(is_closed_manifold(v.mesh)) << e.pattern << " volume " << v.id;
   }
+  EXPECT_EQ(generated, 3) << "crackgen's entries (mk/library.mk LIB_GEN)";
   std::sort(walls.begin(), walls.end());
   std::printf("%zu entries: wall triangles min %lld, median %lld, max %lld\n", walls.size(), walls.front(),
               walls[walls.size() / 2], walls.back());
