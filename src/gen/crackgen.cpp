@@ -92,7 +92,6 @@ void run_crackgen(const GenOptions& in, const std::vector<std::string>& given_li
   in_range("--threshold", o.threshold, 0, 1, "", true);
   in_range("--simplify", o.simplify, 0, 100, "");
   in_range("--min-cell", o.min_cell, 1, 1e6, "");
-  if (o.name.empty()) fail_usage("--name: empty");
 
   const std::string json_path = pattern_json_path(o.output, o.json);
   if (m == "cutout") {

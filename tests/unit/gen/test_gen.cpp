@@ -227,3 +227,32 @@ TEST(GenCutout, BricksFromABitmap) {
   EXPECT_THROW(cutout_cells(o, sha), Error);
   std::filesystem::remove(path);
 }
+
+TEST(GenVoronoi, TopBandIsALevel) {
+  // fracture lifts the band above the second-highest vertex level by an
+  // affine map of that band: valid only when no triangle crosses its lower
+  // level and no vertex lies strictly inside it.
+  const GenBox b = gen_box({0.5, 0.5}, 1.0);
+  for (int mode = 0; mode < 2; ++mode) {
+    const std::vector<Vec3> s =
+        mode == 0 ? uniform_seeds(40, b, 11) : clustered_seeds(60, b, 0.3, 2.0, 0.1, 11);
+    LoftedPattern lp = voronoi_cells(s, b, "band");
+    ASSERT_EQ(lp.level_z.size(), 3u);
+    const double z1 = lp.level_z[1];
+    EXPECT_LT(z1, 0);
+    int crossing = 0, inside = 0, on_level = 0;
+    for (const Vec3& v : lp.vertices) {
+      inside += v.z > z1 && v.z < 0;
+      on_level += v.z == z1;
+    }
+    for (const auto& t : lp.triangles) {
+      bool above = false, below = false;
+      for (int c = 0; c < 3; ++c) above |= lp.vertices[t[c]].z > z1, below |= lp.vertices[t[c]].z < z1;
+      crossing += above && below;
+    }
+    EXPECT_EQ(crossing, 0) << "mode " << mode;
+    EXPECT_EQ(inside, 0) << "mode " << mode;
+    EXPECT_GT(on_level, 3) << "mode " << mode << ": the faces crossing the level gained its chord";
+    check_tiles(lp, b.lo, b.hi, "band mode " + std::to_string(mode));
+  }
+}
