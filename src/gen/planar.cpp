@@ -156,11 +156,15 @@ CellsDoc radial_cells(const GenOptions& o, std::vector<std::string>& warnings) {
     const double offset = rng.uniform();
     // The base pattern (layer 0), then per layer a smaller deviation of it.
     std::vector<double> theta(S);
-    for (int s = 0; s < S; ++s) theta[s] = 2 * M_PI * (s + offset + J * rng.uniform(-0.4, 0.4)) / S;
+    // Angles move by up to 0.35 J of the spacing (layers: 0.1 J more), so
+    // neighbouring spokes never meet or swap (0.35 + 0.35 + 0.1 + 0.1 < 1).
+    for (int s = 0; s < S; ++s) theta[s] = 2 * M_PI * (s + offset + J * rng.uniform(-0.35, 0.35)) / S;
     std::vector<std::vector<double>> radius(R + 1, std::vector<double>(S, 0));
+    // The room of ring k: the smaller spacing beside it (the outer ring: to the box).
+    const double dmin = rmax / 0.9;
     auto gap = [&](int k) {
       double g = rho[k] - rho[k - 1];
-      if (k < R) g = std::min(g, rho[k + 1] - rho[k]);
+      g = std::min(g, k < R ? rho[k + 1] - rho[k] : dmin - rho[k]);
       return g;
     };
     for (int k = 1; k <= R; ++k)
@@ -174,7 +178,7 @@ CellsDoc radial_cells(const GenOptions& o, std::vector<std::string>& warnings) {
       Pcg32 lr(o.seed + 1000003ULL * (l + 1), 0x14057b7ef767814fULL);
       const double Jl = l == 0 ? 0.0 : J / 3;
       std::vector<double> th(S);
-      for (int s = 0; s < S; ++s) th[s] = theta[s] + Jl * 2 * M_PI * lr.uniform(-0.4, 0.4) / S;
+      for (int s = 0; s < S; ++s) th[s] = theta[s] + Jl * 2 * M_PI * lr.uniform(-0.3, 0.3) / S;
       std::vector<std::vector<double>> rad = radius;
       for (int k = 1; k <= R; ++k)
         for (int s = 0; s < S; ++s) rad[k][s] += Jl * gap(k) * lr.uniform(-0.3, 0.3);
@@ -190,7 +194,9 @@ CellsDoc radial_cells(const GenOptions& o, std::vector<std::string>& warnings) {
         std::vector<int> spoke{centre};
         double prev = 0;
         for (int k = 1; k <= R + 1; ++k) {
-          const Vec2 end = k <= R ? dir * rad[k][s] : ray_exit(th[s], b);
+          // The spoke's end on the border is layer 0's in every layer: the
+          // border stays the same polyline, so the outer walls are the box's.
+          const Vec2 end = k <= R ? dir * rad[k][s] : ray_exit(theta[s], b);
           const double r_end = length(end);
           // A kink halfway, off the straight line: cracks in glass are not ruled lines.
           const double mid = 0.5 * (prev + r_end);
@@ -307,7 +313,12 @@ CellsDoc slice_cells(const GenOptions& o, std::vector<std::string>& warnings) {
           else q.x = std::min(std::max(q.x, b.lo.x), b.hi.x);
           return q;
         };
-        std::vector<int> ids{lb.add(pin(at(lo)))};
+        // The ends on the border: layer 0's in every layer (the border stays
+        // one polyline through the layers, the outer walls the box's).
+        auto end = [&](double t) {
+          return vertical ? Vec2{c + noise(w, t, 0), t} : Vec2{t, c + noise(w, t, 0)};
+        };
+        std::vector<int> ids{lb.add(pin(end(lo)))};
         on_border.push_back(ids.back());
         std::vector<double> stops(across.begin(), across.end());
         stops.push_back(hi);
@@ -322,7 +333,7 @@ CellsDoc slice_cells(const GenOptions& o, std::vector<std::string>& warnings) {
           if (k + 1 < stops.size()) {
             ids.push_back(vertical ? X[i][k] : X[k][i]);
           } else {
-            ids.push_back(lb.add(pin(at(hi))));
+            ids.push_back(lb.add(pin(end(hi))));
             on_border.push_back(ids.back());
           }
           from = to;

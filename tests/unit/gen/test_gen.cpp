@@ -256,3 +256,34 @@ TEST(GenVoronoi, TopBandIsALevel) {
     check_tiles(lp, b.lo, b.hi, "band mode " + std::to_string(mode));
   }
 }
+
+TEST(GenPlanar, HardCasesTileTheBox) {
+  // Strong jitter and noise, impacts near a corner, no rings: the layers keep
+  // one graph (spoke ends and cut ends stay put on the border) and the
+  // volumes fill the box exactly.
+  std::vector<std::string> warnings;
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    std::vector<GenOptions> cases;
+    GenOptions r = planar("radial");
+    r.seed = seed;
+    r.spokes = 12, r.rings = 5, r.jitter = 1;
+    cases.push_back(r);
+    r.spokes = 5, r.rings = 0, r.impact = {0.1, 0.8};
+    cases.push_back(r);
+    r.spokes = 7, r.rings = 3, r.impact = {0.9, 0.15};
+    cases.push_back(r);
+    GenOptions s = planar("slice");
+    s.seed = seed;
+    s.cells = 20, s.crossed = true, s.noise = 0.4;
+    cases.push_back(s);
+    s.cells = 12, s.crossed = false, s.noise = 0.45, s.frequency = 8;
+    cases.push_back(s);
+    for (const GenOptions& o : cases) {
+      const std::string what = o.mode + " seed " + std::to_string(seed) + " impact " + std::to_string(o.impact.x);
+      CellsDoc d = o.mode == "radial" ? radial_cells(o, warnings) : slice_cells(o, warnings);
+      cells_check::cells_tile(d, what);
+      const GenBox b = gen_box(o.impact, o.depth);
+      check_tiles(loft(d), b.lo, b.hi, what, 100);
+    }
+  }
+}
