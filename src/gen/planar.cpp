@@ -451,23 +451,45 @@ CellsDoc cutout_cells(const GenOptions& o, std::string& image_sha256) {
     if (fresh) L.vertices.push_back({double(c % CW), double(c / CW)});
     return it->second;
   };
+  // Chains: maximal runs through corners where only two border edges meet
+  // (one chain id each, so crackmesh's simplification straightens the pixel
+  // staircases between junctions); a border with no junction (a region
+  // inside another) is one closed chain. Straight runs become one edge.
+  std::vector<PslgChain> chains;
   std::map<std::pair<int, int>, bool> done;
-  for (const auto& [c, nbs] : adj) {
-    if (straight_through(c)) continue;
-    for (int n0 : nbs) {
-      if (done[{c, n0}]) continue;
-      int prev = c, cur = n0;
-      done[{c, n0}] = true;
-      while (straight_through(cur)) {
-        const auto& a = adj[cur];
-        const int next = a[0] == prev ? a[1] : a[0];
-        prev = cur;
-        cur = next;
-      }
+  // The image's corners end chains too: a chain round a corner could be
+  // simplified across it, and the cells would no longer fill the image.
+  auto image_corner = [&](int c) {
+    return c == corner(0, 0) || c == corner(W, 0) || c == corner(0, H) || c == corner(W, H);
+  };
+  auto trace = [&](int start, int first) {
+    const int chain = static_cast<int>(chains.size());
+    chains.push_back({chain, "cutout", -1, -1, -1});
+    int prev = start, cur = first, from = start;
+    done[{start, first}] = true;
+    for (;;) {
       done[{cur, prev}] = true;
-      L.edges.push_back({vertex(c), vertex(cur), -1, -1, -1});
+      if (adj[cur].size() != 2 || cur == start || image_corner(cur)) {
+        L.edges.push_back({vertex(from), vertex(cur), chain, -1, -1});
+        return;
+      }
+      const auto& a = adj[cur];
+      const int next = a[0] == prev ? a[1] : a[0];
+      if (!straight_through(cur)) {
+        L.edges.push_back({vertex(from), vertex(cur), chain, -1, -1});
+        from = cur;
+      }
+      done[{cur, next}] = true;
+      prev = cur;
+      cur = next;
     }
-  }
+  };
+  for (const auto& [c, nbs] : adj)
+    if (nbs.size() != 2 || image_corner(c))
+      for (int n0 : nbs)
+        if (!done[{c, n0}]) trace(c, n0);
+  for (const auto& [c, nbs] : adj)  // closed borders: start at a turn
+    if (nbs.size() == 2 && !straight_through(c) && !done[{c, nbs[0]}]) trace(c, nbs[0]);
   Pslg p;
   p.depth = o.depth;
   p.has_grid = true;
@@ -480,6 +502,7 @@ CellsDoc cutout_cells(const GenOptions& o, std::string& image_sha256) {
             {"mode", o.mode},
             {"impact_uv", Json::array({o.impact.x, o.impact.y})},
             {"crush", nullptr}};
+  p.chains = std::move(chains);
   p.layers.push_back(std::move(L));
   CellsDoc d = volumize(p, file);
   simplify_chains(d, o.simplify);

@@ -287,3 +287,51 @@ TEST(GenPlanar, HardCasesTileTheBox) {
     }
   }
 }
+
+TEST(GenCutout, HolesPinchesAndStaircases) {
+  const std::string path = (std::filesystem::temp_directory_path() / "crackgen_cutout_cases.png").string();
+  GenOptions o = planar("cutout");
+  o.image = path;
+  o.layers = 1;
+  std::string sha;
+  const int W = 120, H = 120;
+  const Vec3 lo{-0.5, -0.5, -o.depth}, hi{0.5, 0.5, 0};
+  // A checkerboard: regions that touch only at corners (pinches), dark
+  // squares split between their light neighbours, and at the image's corners.
+  Canvas checker(W, H, {1, 1, 1});
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      if ((x / 10 + y / 10) % 2) checker.pixel(x, y, {0, 0, 0});
+  checker.save_png(path);
+  CellsDoc d = cutout_cells(o, sha);
+  cells_check::cells_tile(d, "checker");
+  cells_check::rings_simple(d, "checker");
+  check_tiles(loft(d), lo, hi, "checker", 100);
+  // Concentric squares: cells inside cells (holes).
+  Canvas squares(W, H, {1, 1, 1});
+  for (int k : {10, 30, 50})
+    for (int i = k; i < W - k; ++i)
+      for (int t = 0; t < 2; ++t)
+        for (auto [x, y] : {std::pair{i, k + t}, {i, H - 1 - k - t}, {k + t, i}, {W - 1 - k - t, i}})
+          squares.pixel(x, y, {0, 0, 0});
+  squares.save_png(path);
+  d = cutout_cells(o, sha);
+  cells_check::cells_tile(d, "squares");
+  EXPECT_EQ(d.cells.size(), 4u);
+  int with_holes = 0;
+  for (const Cell& c : d.cells) with_holes += !c.holes.empty();
+  EXPECT_EQ(with_holes, 3);
+  check_tiles(loft(d), lo, hi, "squares", 100);
+  // Slanted lines: the borders are pixel staircases, straightened by the
+  // simplification (topology kept), far fewer walls than with none.
+  Canvas slant(W, H, {1, 1, 1});
+  for (int k = -2; k <= 2; ++k) slant.line(0, 60 + 25 * k, W, 20 + 25 * k, {0, 0, 0}, 2.0);
+  slant.save_png(path);
+  LoftedPattern simplified = loft(cutout_cells(o, sha));
+  o.simplify = 0;
+  LoftedPattern raw = loft(cutout_cells(o, sha));
+  check_tiles(simplified, lo, hi, "slant", 100);
+  check_tiles(raw, lo, hi, "slant raw", 100);
+  EXPECT_LT(simplified.wall_triangles * 4, raw.wall_triangles);
+  std::filesystem::remove(path);
+}
