@@ -9,7 +9,10 @@
 #     library of `make bench` / `make lib` ($LIBRARY, which bench/run.sh sets;
 #     default out/lib/library.json), else the hand-made grid pattern of the
 #     crackview tests; PLATE_RUNS (3) fresh runs, medians for the targets
-#     (issue 11): fracture <= 8 ms, crack to first frame <= 33 ms.
+#     (issue 11): fracture <= 8 ms, crack to first frame <= 33 ms (the
+#     fracture is made with the impact's preview, Crack shows it);
+#  3. the plate's static frame with the pattern preview over without it
+#     (issue 15: <= 1.3x), and the physics' share of slab1M's animated frame.
 # Figures go to stdout and $OUTDIR/crackview.txt (bench/run.sh tees them),
 # with one "target ...: measured X, limit Y: PASS/MISS" line per target; a miss
 # is reported, not an exit status.
@@ -58,16 +61,31 @@ plate_ok=0
 : >"$work/plate_all.txt"
 for k in $(seq 1 "$PLATE_RUNS"); do
   run_bench plate "$plate" --library "$lib" --impact 0.2,0.1,0.1 --crack --hide-pattern --samples 0 || plate_ok=1
-  grep '^crack_to_first_frame_ms' "$work/plate.txt" >>"$work/plate_all.txt" || true
+  grep '^crack_to_first_frame_ms\|^impact_to_preview_ms' "$work/plate.txt" >>"$work/plate_all.txt" || true
 done
 median() { sort -g | awk '{ v[NR] = $1 } END { if (NR) printf "%.3f\n", (NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2) }'; }
 # "crack_to_first_frame_ms 530.1 (fracture 505.2, pieces to GPU + bodies ..., first frame ...)"
 c2f=$(sed -n 's/^crack_to_first_frame_ms \([0-9.]*\) .*/\1/p' "$work/plate_all.txt" | median)
-frac=$(sed -n 's/^crack_to_first_frame_ms .*(fracture \([0-9.]*\),.*/\1/p' "$work/plate_all.txt" | median)
-echo "plate crack_to_first_frame_ms median of $PLATE_RUNS runs: ${c2f:--} (fracture ${frac:--})"
+# The fracture is made with the impact's preview (which draws its cut), Crack shows it:
+# "impact_to_preview_ms 9.1 (fracture 7.4: ...)".
+frac=$(sed -n 's/^impact_to_preview_ms .*(fracture \([0-9.]*\):.*/\1/p' "$work/plate_all.txt" | median)
+pv=$(sed -n 's/^impact_to_preview_ms \([0-9.]*\) .*/\1/p' "$work/plate_all.txt" | median)
+echo "plate crack_to_first_frame_ms median of $PLATE_RUNS runs: ${c2f:--}; impact_to_preview_ms ${pv:--} (fracture ${frac:--})"
 ratio=$(sed -n 's/^animated_over_static \([0-9.]*\).*/\1/p' "$work/slab1M.txt" 2>/dev/null | head -1)
+physics=$(sed -n 's/^physics_frame_ms mean [0-9.]* median \([0-9.]*\) .*/\1/p' "$work/slab1M.txt" 2>/dev/null | head -1)
+echo "slab1M physics_frame_ms median: ${physics:--} (4 Bullet steps; bodies in the slab1M line above)"
+# The pattern preview's cost: the plate's static frames with the impact's
+# preview shown (its cut through the object, the cracks on the surface) and
+# hidden, the same impact.
+run_bench plate_preview "$plate" --library "$lib" --impact 0.2,0.1,0.1 --samples 0 || plate_ok=1
+run_bench plate_nopreview "$plate" --library "$lib" --impact 0.2,0.1,0.1 --hide-pattern --samples 0 || plate_ok=1
+on=$(sed -n 's/^static_frame_ms mean [0-9.]* median \([0-9.]*\) .*/\1/p' "$work/plate_preview.txt" | head -1)
+off=$(sed -n 's/^static_frame_ms mean [0-9.]* median \([0-9.]*\) .*/\1/p' "$work/plate_nopreview.txt" | head -1)
+preview_ratio=$(awk -v a="$on" -v b="$off" 'BEGIN { if (a != "" && b > 0) printf "%.3f", a / b }')
+echo "plate static frame median with the preview ${on:--} ms, without ${off:--} ms"
 echo
 target "crackview plate: fracture in process (crackview's Crack)" "$frac" 8 " ms"
 target "crackview plate: crack to first frame under Xvfb/llvmpipe" "$c2f" 33 " ms"
 target "crackview slab1M: animated / static median frame time" "$ratio" 1.2 "x"
+target "crackview plate: frame with the pattern preview / without" "$preview_ratio" 1.3 "x"
 [ "$slab_ok" = 1 ] && [ "$plate_ok" = 0 ]

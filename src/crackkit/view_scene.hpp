@@ -122,8 +122,16 @@ class CrackSession {
     const Pattern* pattern = nullptr;
     const FracturePattern* prepared = nullptr;  // null when fracture refuses the pattern (crack throws why)
     Placement placement;
-    Mesh volumes;                 // every volume placed in world space
-    std::vector<int> volume_of;   // per triangle of `volumes`, its volume id
+    // The fracture at this impact, made with the preview (what Crack shows
+    // then; null when fracture refuses the target or the pattern: crack()
+    // says why), and what the preview draws of it: the cut it makes, its
+    // pieces' cap faces (the pattern's walls inside the target, in world
+    // space, `cut_of` the piece of each triangle), and the lines where the
+    // caps meet the surface (the cracks as they will open on it).
+    std::shared_ptr<const FractureResult> result;
+    Mesh cut;
+    std::vector<int> cut_of;
+    std::vector<SceneLine> cut_lines;
   };
   Preview preview(const Library& lib, const SurfaceHit& hit, const FractureOptions& opt);
   FractureResult crack(const Preview& p, const FractureOptions& opt) const;

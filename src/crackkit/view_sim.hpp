@@ -59,7 +59,7 @@ struct BodyInit {
   // Hull: one convex part, Compound: several; each its points, relative to
   // `centre` in the mesh's axes (the hull shrunk by `margin`).
   std::vector<std::vector<Vec3>> parts;
-  double hull_volume = 0;            // of the parts together (what collides), margin included
+  double hull_volume = 0;            // of the parts together, shrunk (Bullet's margin not included)
   std::string why_box;               // Box: why the hull could not be built ("" otherwise)
   // Bullet's collision margin: the parts are the hulls shrunk by it (the
   // margin grows them back to the piece); the Box's is inside it.

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <tuple>
 
 #include "crackkit/error.hpp"
 #include "crackkit/files.hpp"
@@ -408,16 +410,41 @@ CrackSession::Preview CrackSession::preview(const Library& lib, const SurfaceHit
   pv.pattern = pat;
   pv.prepared = cached->prepared.get();
   pv.placement = place_pattern(*queries_, *pat, hit, std::nullopt, opt);
-  for (const auto& v : pat->volumes) {
-    uint32_t base = static_cast<uint32_t>(pv.volumes.positions.size());
-    for (const Vec3& p : v.mesh.positions) pv.volumes.positions.push_back(pv.placement.to_world(p));
-    for (const auto& t : v.mesh.triangles) {
-      pv.volumes.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-      pv.volume_of.push_back(v.id);
-    }
+  try {
+    pv.result = std::make_shared<const FractureResult>(crack(pv, opt));
+  } catch (const Error&) {
+    return pv;  // nothing to draw; Crack reports why
   }
-  pv.volumes.tri_material.assign(pv.volumes.triangles.size(), 0);
-  pv.volumes.materials.push_back({"pattern", {1, 1, 1, 1}, ""});
+  // The caps: each piece's triangles of the interior material. Their
+  // boundary within a piece (an edge one cap triangle has, by position) is
+  // where the cut meets the surface.
+  using Edge = std::array<double, 6>;  // its two ends, in lexicographic order
+  auto key = [](Vec3 a, Vec3 b) {
+    if (std::tie(b.x, b.y, b.z) < std::tie(a.x, a.y, a.z)) std::swap(a, b);
+    return Edge{a.x, a.y, a.z, b.x, b.y, b.z};
+  };
+  for (const Piece& piece : pv.result->pieces) {
+    const Mesh& m = piece.mesh;
+    int interior = -1;
+    for (size_t k = 0; k < m.materials.size(); ++k)
+      if (m.materials[k].name == opt.interior_material) interior = static_cast<int>(k);
+    if (interior < 0) continue;
+    std::map<Edge, int> edges;
+    for (size_t t = 0; t < m.triangles.size(); ++t) {
+      if (m.tri_material[t] != interior) continue;
+      const uint32_t base = static_cast<uint32_t>(pv.cut.positions.size());
+      for (int k = 0; k < 3; ++k) {
+        pv.cut.positions.push_back(m.positions[m.triangles[t][k]]);
+        ++edges[key(m.positions[m.triangles[t][k]], m.positions[m.triangles[t][(k + 1) % 3]])];
+      }
+      pv.cut.triangles.push_back({base, base + 1, base + 2});
+      pv.cut_of.push_back(piece.id);
+    }
+    for (const auto& [e, n] : edges)
+      if (n == 1) pv.cut_lines.push_back({{e[0], e[1], e[2]}, {e[3], e[4], e[5]}, {1.0f, 0.85f, 0.2f}});
+  }
+  pv.cut.tri_material.assign(pv.cut.triangles.size(), 0);
+  pv.cut.materials.push_back({"cut", {1, 1, 1, 1}, ""});
   return pv;
 }
 

@@ -71,7 +71,7 @@ void clip(std::vector<Vec3>& poly, int k, double v, bool below) {
 
 struct ConvexPart {
   std::vector<Vec3> points;  // the hull shrunk by the margin, relative to the centre, mesh axes
-  double volume = 0;         // of the hull before shrinking
+  double volume = 0;         // of `points`' hull
 };
 
 // Convex parts covering the solid: the hulls of the solid cut by a grid in
@@ -80,10 +80,9 @@ struct ConvexPart {
 // inside the solid); cells wholly inside are left out (nothing reaches them
 // but through a part). The plain hull unless it exceeds the solid by 50% or
 // more (a curved shard's hull is a fair likeness; a ring's fills its hole);
-// then the grid is refined (2, 3, 4, 6, 8, 12 cells along the longest axis,
-// cubic cells) until the parts exceed the solid's volume by under 10%, and
-// never beyond 32 parts (the best grid then). Open meshes (volume 0): their
-// hull.
+// then the finest grid (2, 3, 4, 6, 8 or 12 cells along the longest axis,
+// cubic cells) that the surface crosses in at most 32 cells, whose hulls
+// alone are computed. Open meshes (volume 0): their hull.
 std::vector<ConvexPart> convex_parts(const Mesh& m, Vec3 centre, const Quat& principal, double volume, double margin) {
   const Quat to_body{principal.w, -principal.x, -principal.y, -principal.z};
   std::vector<Vec3> p(m.positions.size());
@@ -95,7 +94,6 @@ std::vector<ConvexPart> convex_parts(const Mesh& m, Vec3 centre, const Quat& pri
   const Vec3 ext = hi - lo;
   const double longest = std::max({ext.x, ext.y, ext.z});
   std::vector<std::vector<double>> best;
-  double best_ratio = 1e300;
   const size_t max_parts = 32;
   for (int s : {1, 2, 3, 4, 6, 8, 12}) {
     const double cell = longest / s;
@@ -158,28 +156,40 @@ std::vector<ConvexPart> convex_parts(const Mesh& m, Vec3 centre, const Quat& pri
                 }
           }
         }
-    std::vector<std::vector<double>> parts;  // the cells' points whose hull has volume
-    double total = 0;
     for (auto& q : pts) {
-      btConvexHullComputer h;
-      const double v = hull_of(q, h, 0);
-      if (!(v > 1e-12 * longest * longest * longest)) continue;  // a flat sliver of surface in a corner
-      total += v;
-      parts.push_back(std::move(q));
+      // Each clipped vertex comes once per triangle around it: once is enough.
+      std::vector<std::array<double, 3>> u(q.size() / 3);
+      for (size_t k = 0; k < u.size(); ++k) u[k] = {q[3 * k], q[3 * k + 1], q[3 * k + 2]};
+      std::sort(u.begin(), u.end());
+      u.erase(std::unique(u.begin(), u.end()), u.end());
+      q.clear();
+      for (const auto& v : u) q.insert(q.end(), v.begin(), v.end());
     }
-    if (parts.empty() || parts.size() > max_parts) break;
-    const double ratio = volume > 0 ? total / volume : 1.0;
-    if (ratio < best_ratio) best_ratio = ratio, best = std::move(parts);
-    // The plain hull unless it is poor (a hole, a crater, a hollow); parts
-    // then until they are good.
-    if (best_ratio <= (s == 1 ? 1.5 : 1.1)) break;
+    pts.erase(std::remove_if(pts.begin(), pts.end(), [](const auto& q) { return q.empty(); }), pts.end());
+    if (s == 1) {
+      // The plain hull unless it is poor (a hole, a crater, a hollow).
+      btConvexHullComputer h;
+      const double v = hull_of(pts[0], h, 0);
+      best = pts;
+      if (volume <= 0 || v <= 1.5 * volume) break;
+      continue;
+    }
+    // Else the finest grid of at most max_parts cells (hulls only for it).
+    if (pts.size() > max_parts) break;
+    best = std::move(pts);
   }
   std::vector<ConvexPart> out;
   for (const auto& q : best) {
-    btConvexHullComputer h, shrunk;  // shrunk by the margin, which Bullet adds back
+    // Shrunk by the margin, which Bullet adds back; unshrunk where shrinking
+    // leaves nothing (a part thinner than two margins).
+    btConvexHullComputer shrunk, h;
+    const double flat = 1e-12 * longest * longest * longest;
+    const double shrunk_volume = hull_of(q, shrunk, margin);
+    const bool shrinks = shrunk_volume > flat;
     ConvexPart part;
-    part.volume = hull_of(q, h, 0);
-    const btConvexHullComputer& use = hull_of(q, shrunk, margin) > 0 ? shrunk : h;
+    part.volume = shrinks ? shrunk_volume : hull_of(q, h, 0);
+    if (!shrinks && !(part.volume > flat)) continue;  // a flat sliver of surface in a corner
+    const btConvexHullComputer& use = shrinks ? shrunk : h;
     for (int i = 0; i < use.vertices.size(); ++i)
       part.points.push_back(rotate(principal, Vec3{use.vertices[i].x(), use.vertices[i].y(), use.vertices[i].z()}));
     out.push_back(std::move(part));

@@ -380,7 +380,7 @@ void Renderer::begin_frame(int width, int height, const Mat4& view, const Mat4& 
   glUniform1i(u_batched_, 0);
 }
 
-void Renderer::draw(const GpuMesh& m, const Mat4& model, float alpha) {
+void Renderer::draw(const GpuMesh& m, const Mat4& model, float alpha, bool through) {
   if (!m.vao) return;
   glUseProgram(prog_);
   auto f = model.to_float();
@@ -393,8 +393,10 @@ void Renderer::draw(const GpuMesh& m, const Mat4& model, float alpha) {
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
   }
+  if (through) glDisable(GL_DEPTH_TEST);
   glBindVertexArray(m.vao);
   glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
+  if (through) glEnable(GL_DEPTH_TEST);
   if (alpha < 1) {
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);

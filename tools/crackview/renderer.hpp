@@ -51,8 +51,9 @@ class Renderer {
  public:
   bool init(std::string& error);
   void begin_frame(int width, int height, const Mat4& view, const Mat4& proj);
-  // Lit surfaces; alpha < 1 draws translucent (no depth writes).
-  void draw(const GpuMesh& m, const Mat4& model, float alpha = 1.0f);
+  // Lit surfaces; alpha < 1 draws translucent (no depth writes); `through`:
+  // not hidden by what was drawn before (no depth test).
+  void draw(const GpuMesh& m, const Mat4& model, float alpha = 1.0f, bool through = false);
   // Edges on top of the shaded surface (polygon offset).
   void draw_wire(const GpuMesh& m, const Mat4& model, std::array<float, 3> colour);
   void draw_lines(const GpuMesh& m, const Mat4& model, bool through = false);

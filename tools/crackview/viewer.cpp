@@ -118,7 +118,7 @@ class Viewer {
   std::string library_error_;
   std::unique_ptr<CrackSession> crack_;
   std::optional<CrackSession::Preview> preview_;
-  GpuMesh gpu_preview_, gpu_marker_;
+  GpuMesh gpu_preview_, gpu_preview_lines_, gpu_marker_;
   std::unique_ptr<SceneObject> pieces_;  // after Crack
   GpuBatch batch_;  // moving parts: the pieces after Crack, or a pieces file
   Simulation sim_;
@@ -136,7 +136,7 @@ class Viewer {
   // timing
   double last_frame_ = 0, fps_ = 0, frame_ms_ = 0, fps_acc_ = 0;
   int fps_frames_ = 0;
-  double last_crack_ms_ = -1, last_fracture_ms_ = -1;
+  double last_crack_ms_ = -1, last_fracture_ms_ = -1, last_preview_ms_ = -1, preview_fracture_ms_ = -1;
 };
 
 void Viewer::parse_size() {
@@ -232,7 +232,7 @@ void Viewer::shutdown() {
   if (win_) {
     glfwMakeContextCurrent(win_);
     clear_gpu();
-    for (auto* g : {&gpu_preview_, &gpu_marker_}) g->destroy();
+    for (auto* g : {&gpu_preview_, &gpu_preview_lines_, &gpu_marker_}) g->destroy();
     offscreen_.destroy();
     if (renderer_ok_) renderer_.destroy();
     if (imgui_) {
@@ -272,6 +272,7 @@ void Viewer::select(int i) {
   crack_.reset();
   preview_.reset();
   gpu_preview_.destroy();
+  gpu_preview_lines_.destroy();
   gpu_marker_.destroy();
   pieces_.reset();
   animating_ = false;
@@ -318,6 +319,7 @@ void Viewer::set_impact(const SurfaceHit& hit) {
   ensure_crack_session();
   preview_.reset();
   gpu_preview_.destroy();
+  gpu_preview_lines_.destroy();
   gpu_marker_.destroy();
   // Marker: a cross on the surface and a stalk along the normal.
   Bounds b = obj_->bounds();
@@ -339,8 +341,12 @@ void Viewer::set_impact(const SurfaceHit& hit) {
   }
   FractureOptions fo = fracture_options();
   try {
+    const double t0 = now_s();
     preview_ = crack_->preview(*library_, h, fo);
-    gpu_preview_ = upload_mesh_coloured(preview_->volumes, preview_->volume_of);
+    last_preview_ms_ = (now_s() - t0) * 1000.0;
+    preview_fracture_ms_ = preview_->result ? preview_->result->stats.seconds_total * 1000.0 : -1;
+    gpu_preview_ = upload_mesh_coloured(preview_->cut, preview_->cut_of);
+    gpu_preview_lines_ = upload_lines(preview_->cut_lines);
     report("impact at (" + std::to_string(h.point.x) + ", " + std::to_string(h.point.y) + ", " +
                std::to_string(h.point.z) + "): pattern " + library_->entries[preview_->entry].texture + "/" +
                library_->entries[preview_->entry].material,
@@ -364,8 +370,12 @@ void Viewer::do_crack() {
   double t0 = now_s();
   FractureOptions fo = fracture_options();
   FractureResult r;
+  bool reused = false;
   try {
-    r = crack_->crack(*preview_, fo);
+    // The preview fractured already, with these options (a force change
+    // refreshes it): Crack shows that result.
+    reused = preview_->result != nullptr;
+    r = reused ? *preview_->result : crack_->crack(*preview_, fo);
   } catch (const Error& e) {
     if (headless_) throw;
     report(e.message(), true);
@@ -383,7 +393,7 @@ void Viewer::do_crack() {
   animating_ = true;
   paused_ = false;
   last_crack_ms_ = (now_s() - t0) * 1000.0;
-  last_fracture_ms_ = r.stats.seconds_total * 1000.0;
+  last_fracture_ms_ = reused ? 0.0 : r.stats.seconds_total * 1000.0;  // reused: paid at the preview
   const std::string took = " (fracture " + std::to_string(int(r.stats.seconds_total * 1000)) + " ms)";
   if (headless_ && !opt_.bench) tool_.info(std::to_string(r.pieces.size()) + " pieces" + took);
   // No timing in a screenshot: its bytes must not change from run to run.
@@ -456,8 +466,9 @@ void Viewer::render_scene(int vw, int vh) {
   }
   if (gpu_lines_.vao) renderer_.draw_lines(gpu_lines_, Mat4::identity());
   if (!pieces_ && preview_ && show_pattern_ && gpu_preview_.vao) {
-    renderer_.draw(gpu_preview_, Mat4::identity(), 0.35f);
-    renderer_.draw_wire(gpu_preview_, Mat4::identity(), {0.9f, 0.9f, 0.95f});
+    // The cut inside the object, seen through it, and the cracks on its surface.
+    renderer_.draw(gpu_preview_, Mat4::identity(), 0.45f, /*through=*/true);
+    renderer_.draw_lines(gpu_preview_lines_, Mat4::identity());
   }
   if (!pieces_ && gpu_marker_.vao) renderer_.draw_lines(gpu_marker_, Mat4::identity(), true);
 }
@@ -799,6 +810,8 @@ void Viewer::run() {
         piece_vertices = batch_.mesh.vertices;
         std::printf("pieces %zu triangles %zu gpu_vertices %zu draws 1\n", pieces_ ? pieces_->parts.size() : size_t(0),
                     pieces_ ? pieces_->triangle_count() : size_t(0), piece_vertices);
+        std::printf("impact_to_preview_ms %.3f (fracture %.3f: made with the preview, which draws its cut; Crack shows it)\n",
+                    last_preview_ms_, preview_fracture_ms_);
         std::printf("crack_to_first_frame_ms %.3f (fracture %.3f, pieces to GPU + bodies %.3f, first frame %.3f)\n",
                     crack_to_first_ms, last_fracture_ms_, last_crack_ms_ - last_fracture_ms_,
                     crack_to_first_ms - last_crack_ms_);

@@ -300,7 +300,7 @@ TEST(ViewSim, ShapeByHowGoodTheHullIs) {
   EXPECT_EQ(r.shape, BodyShape::Compound);
   EXPECT_GT(r.parts.size(), 2u);
   EXPECT_LE(r.hull_volume, 1.2 * r.volume);  // the hole stays open
-  EXPECT_GE(r.hull_volume, r.volume * (1 - 1e-9));  // and the parts cover the ring
+  EXPECT_GE(r.hull_volume, 0.85 * r.volume);  // and the parts, shrunk by the margin, nearly cover the ring
   BodyInit cube = body_from_mesh(box({0, 0, 0}, {1, 1, 1}));
   EXPECT_EQ(cube.shape, BodyShape::Hull);
   ASSERT_EQ(cube.parts.size(), 1u);
