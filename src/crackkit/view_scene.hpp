@@ -79,12 +79,15 @@ struct SimSetup {
   PhysicalMaterial material;          // density, friction, restitution of every piece
 };
 
-// Fills a simulation with the parts, one body each (static parts and an
-// anchored rest become fixed bodies), the ground at `ground_y`. A piece
-// flies off with its velocity v as if the blow's impulse m v had struck it
-// where it is nearest the impact (its hull's extreme point r towards the
-// impact, from its centre of mass): angular velocity I^-1 (r x m v).
-// Returns the body of each part.
+// The bodies of the parts, one each (static parts and an anchored rest are
+// fixed), built on every core. A piece flies off with its velocity v as if
+// the blow's impulse m v had struck it where it is nearest the impact (its
+// extreme point r towards the impact, from its centre of mass): angular
+// velocity I^-1 (r x m v).
+std::vector<BodyInit> make_bodies(const SceneObject& obj, const SimSetup& setup);
+// A simulation of those bodies, the ground at `ground_y`; returns each body's index.
+std::vector<int> fill_simulation(Simulation& sim, const std::vector<BodyInit>& bodies, double ground_y);
+// Both at once.
 std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, const SimSetup& setup);
 
 // The simulated scene (crackview --save-scene), a .glb or .gltf: one node

@@ -288,10 +288,8 @@ double ground_height(const Bounds& b, double drop) {
   return b.lo.y - drop * std::max({d.x, d.y, d.z});
 }
 
-std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, const SimSetup& setup) {
-  sim.clear();
-  sim.params().ground_y = setup.ground_y;
-  // The bodies' shapes on every core (each independent), added in part order.
+std::vector<BodyInit> make_bodies(const SceneObject& obj, const SimSetup& setup) {
+  // Each independent: on every core, in part order.
   std::vector<BodyInit> bodies(obj.parts.size());
   parallel_for(obj.parts.size(), 0, [&](size_t i, unsigned) {
     const ScenePart& p = obj.parts[i];
@@ -316,9 +314,19 @@ std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, const 
           rotate(body.principal, {l.x / body.inertia.x, l.y / body.inertia.y, l.z / body.inertia.z});
     }
   });
+  return bodies;
+}
+
+std::vector<int> fill_simulation(Simulation& sim, const std::vector<BodyInit>& bodies, double ground_y) {
+  sim.clear();
+  sim.params().ground_y = ground_y;
   std::vector<int> ids;
   for (const BodyInit& b : bodies) ids.push_back(sim.add_body(b));
   return ids;
+}
+
+std::vector<int> fill_simulation(Simulation& sim, const SceneObject& obj, const SimSetup& setup) {
+  return fill_simulation(sim, make_bodies(obj, setup), setup.ground_y);
 }
 
 void write_simulated_scene(const std::string& path, const Simulation& sim, const SceneObject& obj) {

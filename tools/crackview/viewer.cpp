@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <iostream>
 #include <memory>
 
@@ -120,6 +121,13 @@ class Viewer {
   std::optional<CrackSession::Preview> preview_;
   GpuMesh gpu_preview_, gpu_preview_lines_, gpu_marker_;
   std::unique_ptr<SceneObject> pieces_;  // after Crack
+  // The previewed fracture's pieces and bodies, made on other cores while the
+  // preview is shown, so that Crack only starts the world (invalid: none).
+  struct Ready {
+    SceneObject pieces;
+    std::vector<BodyInit> bodies;
+  };
+  std::shared_future<std::shared_ptr<const Ready>> ready_;
   GpuBatch batch_;  // moving parts: the pieces after Crack, or a pieces file
   Simulation sim_;
   bool animating_ = false;
@@ -339,12 +347,24 @@ void Viewer::set_impact(const SurfaceHit& hit) {
            !opt_.library.empty());
     return;
   }
+  ready_ = {};  // (waits for a job still running: it read the old preview)
   FractureOptions fo = fracture_options();
   try {
     const double t0 = now_s();
     preview_ = crack_->preview(*library_, h, fo);
     last_preview_ms_ = (now_s() - t0) * 1000.0;
     preview_fracture_ms_ = preview_->result ? preview_->result->stats.seconds_total * 1000.0 : -1;
+    if (preview_->result) {
+      auto result = preview_->result;
+      const SimSetup setup = sim_setup(preview_->hit.point, library_->entries[preview_->entry].material);
+      const std::string name = obj_->name + " (cracked)";
+      ready_ = std::async(std::launch::async, [result, setup, name] {
+                 auto r = std::make_shared<Ready>();
+                 r->pieces = pieces_object(*result, name);
+                 r->bodies = make_bodies(r->pieces, setup);
+                 return std::shared_ptr<const Ready>(r);
+               }).share();
+    }
     gpu_preview_ = upload_mesh_coloured(preview_->cut, preview_->cut_of);
     gpu_preview_lines_ = upload_lines(preview_->cut_lines);
     report("impact at (" + std::to_string(h.point.x) + ", " + std::to_string(h.point.y) + ", " +
@@ -383,11 +403,18 @@ void Viewer::do_crack() {
   }
   for (const auto& w : r.warnings) tool_.warn(w);
   batch_.destroy();
-  pieces_ = std::make_unique<SceneObject>(pieces_object(r, obj_->name + " (cracked)"));
+  const SimSetup setup = sim_setup(preview_->hit.point, library_->entries[preview_->entry].material);
+  if (reused && ready_.valid()) {
+    const std::shared_ptr<const Ready> ready = ready_.get();
+    pieces_ = std::make_unique<SceneObject>(ready->pieces);
+    fill_simulation(sim_, ready->bodies, setup.ground_y);
+  } else {
+    pieces_ = std::make_unique<SceneObject>(pieces_object(r, obj_->name + " (cracked)"));
+    fill_simulation(sim_, *pieces_, setup);
+  }
   std::vector<const Mesh*> meshes;
   for (const auto& p : pieces_->parts) meshes.push_back(&p.mesh);
   batch_ = upload_batch(meshes);
-  fill_simulation(sim_, *pieces_, sim_setup(preview_->hit.point, library_->entries[preview_->entry].material));
   report_box_bodies();
   sim_target_ = 0;
   animating_ = true;
