@@ -16,7 +16,12 @@ sed -n 's/^crackview: error: //p' err.txt
 make_slab slab.obj
 # In a window a bad file opens nothing, says why, and the window stays usable
 # (here: it renders its frames and exits 0).
-xvfb-run -a -s "-screen 0 1280x720x24" sh -c 'crackview missing.obj slab.obj --frames 5; echo $? >.rc' 2>err.txt
+# (Sanitized runs: without the leak check, as shot runs the viewer: the
+# Mesa driver's allocations outlive its dlclose, where no suppression can
+# name it.)
+[ "${CRACKKIT_SANITIZED:-}" = 1 ] && leaks=detect_leaks=0 || leaks=
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}$leaks" \
+  xvfb-run -a -s "-screen 0 1280x720x24" sh -c 'crackview missing.obj slab.obj --frames 5; echo $? >.rc' 2>err.txt
 echo "window with a missing file: exit $(cat .rc) $(grep -c 'crackview: error: missing.obj: cannot open' err.txt) error line(s)"
 shot slab.obj --library missing.json --screenshot out.png 2>err.txt
 echo "missing library: exit $?"
