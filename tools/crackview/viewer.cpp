@@ -818,6 +818,11 @@ void Viewer::run() {
       for (int k = 0; k < n; ++k) one_frame(true);
       glFinish();
     } else {
+      // As a user does: the object loaded, its crack session warm, then the
+      // click (the preview's fracture, measured here) and a look at the
+      // preview (the static frames, while the pieces' bodies are made) before
+      // Crack. The --impact at start-up made the session.
+      if (opt_.crack && preview_) refresh_preview();
       timed(static_frames, false);
       size_t gpu_vertices = 0;
       for (const auto& g : gpu_parts_) gpu_vertices += g.vertices;
