@@ -101,8 +101,6 @@ class Simulation {
   Mat4 model(size_t i) const;
   // How many movable bodies are still moving (not asleep).
   size_t awake_count() const;
-  // Wall-clock seconds of the last step() (Bullet's step and the states).
-  double last_step_seconds() const { return last_step_s_; }
 
  private:
   struct World;
@@ -114,7 +112,6 @@ class Simulation {
   std::unique_ptr<World> world_;
   double time_ = 0;
   long steps_ = 0;
-  double last_step_s_ = 0;
 };
 
 // What a piece is made of, for the dynamics (kg/m^3; Coulomb friction and

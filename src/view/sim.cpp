@@ -6,7 +6,6 @@
 #include <LinearMath/btConvexHullComputer.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace crackkit::view {
@@ -345,14 +344,12 @@ void Simulation::read_states() {
 }
 
 void Simulation::step() {
-  const auto t0 = std::chrono::steady_clock::now();
   if (!world_) build();
   // maxSubSteps 0: exactly one step of dt (no interpolation, no accumulator).
   world_->world.stepSimulation(btScalar(p_.dt), 0);
   read_states();
   ++steps_;
   time_ = steps_ * p_.dt;
-  last_step_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Simulation::advance(double seconds) {
