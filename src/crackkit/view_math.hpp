@@ -33,6 +33,7 @@ struct Quat {
 };
 Quat operator*(const Quat& a, const Quat& b);
 Quat normalized(const Quat& q);
+Quat conjugate(const Quat& q);  // the inverse rotation of a unit quaternion
 Quat axis_angle(Vec3 axis, double angle_rad);
 Vec3 rotate(const Quat& q, Vec3 v);
 // Rotation by angular velocity w (rad/s, world frame) over dt, applied before q.

@@ -112,6 +112,8 @@ Quat operator*(const Quat& a, const Quat& b) {
           a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
+Quat conjugate(const Quat& q) { return {q.w, -q.x, -q.y, -q.z}; }
+
 Quat normalized(const Quat& q) {
   double l = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   if (l == 0) return {};

@@ -3,12 +3,12 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <tuple>
 
 #include "crackkit/error.hpp"
 #include "crackkit/files.hpp"
 #include "crackkit/image.hpp"
 #include "crackkit/json.hpp"
+#include "crackkit/manifold.hpp"
 #include "crackkit/parallel.hpp"
 #include "crackkit/repair.hpp"
 #include "crackkit/rng.hpp"
@@ -308,8 +308,7 @@ std::vector<BodyInit> make_bodies(const SceneObject& obj, const SimSetup& setup)
       for (const Vec3& v : p.mesh.positions)
         if (double d = dot(v - body.centre, toward); d > best) best = d, r = v - body.centre;
       // I^-1 L in the principal frame, L = r x m v.
-      const Vec3 l = rotate(Quat{body.principal.w, -body.principal.x, -body.principal.y, -body.principal.z},
-                            cross(r, p.velocity * body.mass));
+      const Vec3 l = rotate(conjugate(body.principal), cross(r, p.velocity * body.mass));
       body.angular_velocity =
           rotate(body.principal, {l.x / body.inertia.x, l.y / body.inertia.y, l.z / body.inertia.z});
     }
@@ -424,32 +423,31 @@ CrackSession::Preview CrackSession::preview(const Library& lib, const SurfaceHit
     return pv;  // nothing to draw; Crack reports why
   }
   // The caps: each piece's triangles of the interior material. Their
-  // boundary within a piece (an edge one cap triangle has, by position) is
-  // where the cut meets the surface.
-  using Edge = std::array<double, 6>;  // its two ends, in lexicographic order
-  auto key = [](Vec3 a, Vec3 b) {
-    if (std::tie(b.x, b.y, b.z) < std::tie(a.x, a.y, a.z)) std::swap(a, b);
-    return Edge{a.x, a.y, a.z, b.x, b.y, b.z};
-  };
+  // boundary within a piece (an edge one cap triangle has, its corners welded
+  // by position) is where the cut meets the surface.
   for (const Piece& piece : pv.result->pieces) {
     const Mesh& m = piece.mesh;
     int interior = -1;
     for (size_t k = 0; k < m.materials.size(); ++k)
       if (m.materials[k].name == opt.interior_material) interior = static_cast<int>(k);
     if (interior < 0) continue;
-    std::map<Edge, int> edges;
+    std::vector<uint32_t> remap;
+    std::vector<Vec3> unique;
+    weld_by_position(m.positions, remap, unique);
+    std::map<std::pair<uint32_t, uint32_t>, int> edges;
     for (size_t t = 0; t < m.triangles.size(); ++t) {
       if (m.tri_material[t] != interior) continue;
       const uint32_t base = static_cast<uint32_t>(pv.cut.positions.size());
       for (int k = 0; k < 3; ++k) {
         pv.cut.positions.push_back(m.positions[m.triangles[t][k]]);
-        ++edges[key(m.positions[m.triangles[t][k]], m.positions[m.triangles[t][(k + 1) % 3]])];
+        const uint32_t a = remap[m.triangles[t][k]], b = remap[m.triangles[t][(k + 1) % 3]];
+        ++edges[{std::min(a, b), std::max(a, b)}];
       }
       pv.cut.triangles.push_back({base, base + 1, base + 2});
       pv.cut_of.push_back(piece.id);
     }
     for (const auto& [e, n] : edges)
-      if (n == 1) pv.cut_lines.push_back({{e[0], e[1], e[2]}, {e[3], e[4], e[5]}, {1.0f, 0.85f, 0.2f}});
+      if (n == 1) pv.cut_lines.push_back({unique[e.first], unique[e.second], {1.0f, 0.85f, 0.2f}});
   }
   pv.cut.tri_material.assign(pv.cut.triangles.size(), 0);
   pv.cut.materials.push_back({"cut", {1, 1, 1, 1}, ""});

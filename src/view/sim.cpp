@@ -25,7 +25,6 @@ btVector3 bt(Vec3 v) { return {btScalar(v.x), btScalar(v.y), btScalar(v.z)}; }
 Vec3 of(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 btQuaternion bt(const Quat& q) { return {btScalar(q.x), btScalar(q.y), btScalar(q.z), btScalar(q.w)}; }
 Quat of(const btQuaternion& q) { return {q.w(), q.x(), q.y(), q.z()}; }
-Quat conjugate(const Quat& q) { return {q.w, -q.x, -q.y, -q.z}; }
 
 // The hull's volume from btConvexHullComputer's faces (each an edge ring,
 // fanned from its first vertex), about the hull's first vertex.
@@ -83,7 +82,7 @@ struct ConvexPart {
 // cubic cells) that the surface crosses in at most 32 cells, whose hulls
 // alone are computed. Open meshes (volume 0): their hull.
 std::vector<ConvexPart> convex_parts(const Mesh& m, Vec3 centre, const Quat& principal, double volume, double margin) {
-  const Quat to_body{principal.w, -principal.x, -principal.y, -principal.z};
+  const Quat to_body = conjugate(principal);
   std::vector<Vec3> p(m.positions.size());
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   for (size_t i = 0; i < p.size(); ++i) {
@@ -236,7 +235,7 @@ struct Simulation::World {
     // Shapes live in the body frame: principal axes through the centre of mass.
     const Quat to_body = conjugate(b.principal);
     std::unique_ptr<btCollisionShape> shape;
-    auto hull_of = [&](const std::vector<Vec3>& pts) {
+    auto hull_shape = [&](const std::vector<Vec3>& pts) {
       auto hull = std::make_unique<btConvexHullShape>();
       for (const Vec3& q : pts) hull->addPoint(bt(rotate(to_body, q)), false);
       hull->recalcLocalAabb();
@@ -244,11 +243,11 @@ struct Simulation::World {
       return hull;
     };
     if (b.shape == BodyShape::Hull) {
-      shape = hull_of(b.parts[0]);
+      shape = hull_shape(b.parts[0]);
     } else if (b.shape == BodyShape::Compound) {
       auto compound = std::make_unique<btCompoundShape>(true, int(b.parts.size()));
       for (const auto& part : b.parts) {
-        children.push_back(hull_of(part));
+        children.push_back(hull_shape(part));
         compound->addChildShape(btTransform::getIdentity(), children.back().get());
       }
       shape = std::move(compound);
