@@ -3,10 +3,10 @@
 // Houdini simulate their fractures. Each piece is a rigid body with the mass,
 // centre of mass and inertia tensor of its own closed mesh (exact polyhedral
 // integrals, Mirtich 1996), colliding as its convex hull, or, where the hull
-// is poor (50% over the piece's volume: a ring around a hole, a bowl's rest:
-// the hull would fill the hole or the hollow), as a compound of convex parts:
-// the hulls of the piece cut by a grid, refined until they exceed the
-// piece's volume by under 10% (at most 32 parts); a flat or tiny piece whose
+// is poor (a ring around a hole, a bowl's rest: the hull would fill the hole
+// or the hollow), as a compound of convex parts: the hulls of the piece cut
+// by the coarsest grid that fits it well (at most 32 parts; sim.cpp's
+// convex_parts says how well); a flat or tiny piece whose
 // hull cannot be built is a box. A static plane is the ground. The world advances in fixed steps
 // (1/240 s): the same bodies give the same trajectories, every run. Bullet's
 // semi-implicit Euler makes a body from rest fall 1/2 g t (t + dt) by time t,

@@ -76,11 +76,13 @@ struct ConvexPart {
 // its principal axes, each the hull of the solid within one cell that the
 // surface crosses (its surface clipped to the cell, and the cell's corners
 // inside the solid); cells wholly inside are left out (nothing reaches them
-// but through a part). The plain hull unless it exceeds the solid by 50% or
-// more (a curved shard's hull is a fair likeness; a ring's fills its hole);
-// then the finest grid (2, 3, 4, 6, 8 or 12 cells along the longest axis,
-// cubic cells) that the surface crosses in at most 32 cells, whose hulls
-// alone are computed. Open meshes (volume 0): their hull.
+// but through a part). The plain hull when it is a fair likeness (under 50%
+// over the solid, or a thin gap: a curved shard), not where it fills a hole
+// or a hollow (a ring, a bowl's rest); then the coarsest grid (2, 3, 4, 6, 8
+// or 12 cells along the longest axis, cubic cells) whose parts are a good
+// likeness (`good` below), else the finest that the surface crosses in at
+// most 32 cells. Fewer parts, fewer contact pairs: each costs Bullet a GJK
+// run per step. Open meshes (volume 0): their hull.
 std::vector<ConvexPart> convex_parts(const Mesh& m, Vec3 centre, const Quat& principal, double volume, double margin) {
   const Quat to_body = conjugate(principal);
   std::vector<Vec3> p(m.positions.size());
@@ -89,10 +91,19 @@ std::vector<ConvexPart> convex_parts(const Mesh& m, Vec3 centre, const Quat& pri
     p[i] = rotate(to_body, m.positions[i] - centre);
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[i][k]), hi[k] = std::max(hi[k], p[i][k]);
   }
+  double area = 0;
+  for (const auto& t : m.triangles) area += 0.5 * length(cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]));
   const Vec3 ext = hi - lo;
   const double longest = std::max({ext.x, ext.y, ext.z});
   std::vector<std::vector<double>> best;
   const size_t max_parts = 32;
+  // Good enough: the parts exceed the solid by under 20%, or by a mean gap
+  // (the excess volume over half the surface: a shell's footprint) under 2%
+  // of the solid's length: a curved shard then rests within 2% of where it
+  // would on its own surface.
+  auto good = [&](double parts_volume, double ratio) {
+    return parts_volume <= ratio * volume || parts_volume - volume <= 0.02 * longest * 0.5 * area;
+  };
   for (int s : {1, 2, 3, 4, 6, 8, 12}) {
     const double cell = longest / s;
     int n[3];
@@ -169,12 +180,18 @@ std::vector<ConvexPart> convex_parts(const Mesh& m, Vec3 centre, const Quat& pri
       btConvexHullComputer h;
       const double v = hull_of(pts[0], h, 0);
       best = pts;
-      if (volume <= 0 || v <= 1.5 * volume) break;
+      if (volume <= 0 || good(v, 1.5)) break;
       continue;
     }
-    // Else the finest grid of at most max_parts cells (hulls only for it).
+    // Else the coarsest good grid, or the finest of at most max_parts cells.
     if (pts.size() > max_parts) break;
     best = std::move(pts);
+    double parts_volume = 0;
+    for (const auto& q : best) {
+      btConvexHullComputer h;
+      parts_volume += hull_of(q, h, 0);
+    }
+    if (good(parts_volume, 1.2)) break;
   }
   std::vector<ConvexPart> out;
   for (const auto& q : best) {
