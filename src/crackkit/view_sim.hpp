@@ -90,6 +90,9 @@ class Simulation {
   // Back to the initial state of every body, time 0 (the world is rebuilt:
   // a reset run repeats the first one exactly).
   void reset();
+  // Builds Bullet's world now (shapes, broadphase) rather than at the first
+  // step: crackview builds it while the preview is shown.
+  void prepare();
   // One fixed step (params().dt).
   void step();
   // Whole fixed steps up to `seconds` from now (rounded to the nearest step).

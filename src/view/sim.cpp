@@ -339,7 +339,8 @@ void Simulation::reset() {
 void Simulation::build() {
   world_ = std::make_unique<World>(p_);
   // Bullet's sleep timer is a global: the same for every world.
-  gDeactivationTime = btScalar(p_.sleep_time);
+  // (Written only when it changes: worlds are built on other threads while one steps.)
+  if (gDeactivationTime != btScalar(p_.sleep_time)) gDeactivationTime = btScalar(p_.sleep_time);
   for (size_t i = 0; i < init_.size(); ++i) world_->add(init_[i], static_cast<int>(i), p_);
   if (!p_.piece_collisions)
     for (size_t i = 0; i < init_.size(); ++i)
@@ -359,8 +360,12 @@ void Simulation::read_states() {
   }
 }
 
-void Simulation::step() {
+void Simulation::prepare() {
   if (!world_) build();
+}
+
+void Simulation::step() {
+  prepare();
   // maxSubSteps 0: exactly one step of dt (no interpolation, no accumulator).
   world_->world.stepSimulation(btScalar(p_.dt), 0);
   read_states();

@@ -20,6 +20,7 @@
 #include "crackkit/files.hpp"
 #include "crackkit/image.hpp"
 #include "crackkit/view_scene.hpp"
+#include "crackkit/view_sim_thread.hpp"
 #include "renderer.hpp"
 
 namespace crackview {
@@ -79,7 +80,7 @@ class Viewer {
   void refresh_preview();
   void do_crack();
   SimSetup sim_setup(std::optional<Vec3> impact, const std::string& material) const;
-  void report_box_bodies() const;
+  void report_box_bodies();
   void reset();
   void frame_all();
   // frame
@@ -125,11 +126,11 @@ class Viewer {
   // preview is shown, so that Crack only starts the world (invalid: none).
   struct Ready {
     SceneObject pieces;
-    std::vector<BodyInit> bodies;
+    Simulation sim;  // its bodies, Bullet's world built
   };
-  std::shared_future<std::shared_ptr<const Ready>> ready_;
+  std::future<std::unique_ptr<Ready>> ready_;
   GpuBatch batch_;  // moving parts: the pieces after Crack, or a pieces file
-  Simulation sim_;
+  SimulationThread physics_;
   bool animating_ = false;
   double sim_target_ = 0;
 
@@ -284,7 +285,7 @@ void Viewer::select(int i) {
   gpu_marker_.destroy();
   pieces_.reset();
   animating_ = false;
-  sim_.clear();
+  physics_.sim().clear();
   current_ = i;
   obj_ = nullptr;
   if (i >= 0 && i < int(entries_.size()) && entries_[i].obj) obj_ = entries_[i].obj.get();
@@ -307,7 +308,7 @@ void Viewer::select(int i) {
   }
   frame_all();
   if (obj_->kind == SceneKind::Pieces) {
-    fill_simulation(sim_, *obj_, sim_setup(std::nullopt, ""));
+    fill_simulation(physics_.sim(), *obj_, sim_setup(std::nullopt, ""));
     report_box_bodies();
     sim_target_ = 0;
     animating_ = true;
@@ -359,11 +360,12 @@ void Viewer::set_impact(const SurfaceHit& hit) {
       const SimSetup setup = sim_setup(preview_->hit.point, library_->entries[preview_->entry].material);
       const std::string name = obj_->name + " (cracked)";
       ready_ = std::async(std::launch::async, [result, setup, name] {
-                 auto r = std::make_shared<Ready>();
-                 r->pieces = pieces_object(*result, name);
-                 r->bodies = make_bodies(r->pieces, setup);
-                 return std::shared_ptr<const Ready>(r);
-               }).share();
+        auto r = std::make_unique<Ready>();
+        r->pieces = pieces_object(*result, name);
+        fill_simulation(r->sim, r->pieces, setup);
+        r->sim.prepare();
+        return r;
+      });
     }
     gpu_preview_ = upload_mesh_coloured(preview_->cut, preview_->cut_of);
     gpu_preview_lines_ = upload_lines(preview_->cut_lines);
@@ -405,12 +407,12 @@ void Viewer::do_crack() {
   batch_.destroy();
   const SimSetup setup = sim_setup(preview_->hit.point, library_->entries[preview_->entry].material);
   if (reused && ready_.valid()) {
-    const std::shared_ptr<const Ready> ready = ready_.get();
-    pieces_ = std::make_unique<SceneObject>(ready->pieces);
-    fill_simulation(sim_, ready->bodies, setup.ground_y);
+    std::unique_ptr<Ready> ready = ready_.get();
+    pieces_ = std::make_unique<SceneObject>(std::move(ready->pieces));
+    physics_.sim() = std::move(ready->sim);
   } else {
     pieces_ = std::make_unique<SceneObject>(pieces_object(r, obj_->name + " (cracked)"));
-    fill_simulation(sim_, *pieces_, setup);
+    fill_simulation(physics_.sim(), *pieces_, setup);
   }
   std::vector<const Mesh*> meshes;
   for (const auto& p : pieces_->parts) meshes.push_back(&p.mesh);
@@ -439,32 +441,34 @@ SimSetup Viewer::sim_setup(std::optional<Vec3> impact, const std::string& materi
 }
 
 // --verbose: the bodies that collide as boxes, and why.
-void Viewer::report_box_bodies() const {
-  for (size_t i = 0; i < sim_.size(); ++i)
-    if (sim_.body(i).shape == BodyShape::Box)
-      tool_.info("body " + std::to_string(i) + " collides as a box: " + sim_.body(i).why_box);
+void Viewer::report_box_bodies() {
+  const Simulation& sim = physics_.sim();
+  for (size_t i = 0; i < sim.size(); ++i)
+    if (sim.body(i).shape == BodyShape::Box)
+      tool_.info("body " + std::to_string(i) + " collides as a box: " + sim.body(i).why_box);
 }
 
 void Viewer::reset() {
   if (pieces_) {
     batch_.destroy();
     pieces_.reset();
-    sim_.clear();
+    physics_.sim().clear();
     animating_ = false;
   } else if (obj_ && obj_->kind == SceneKind::Pieces) {
-    sim_.reset();
+    physics_.sim().reset();
     sim_target_ = 0;
   }
   paused_ = false;
 }
 
 void Viewer::advance(double real_dt) {
-  if (!animating_ || paused_) return;
+  if (!animating_) return;
   // Fixed steps behind the wall clock; at most 0.1 s per frame so a stall
-  // does not turn into a burst of simulation.
-  sim_target_ += std::min(real_dt, 0.1) * speed_;
-  const double dt = sim_.params().dt;
-  while (sim_.time() + dt <= sim_target_ + 1e-12) sim_.step();
+  // does not turn into a burst of simulation. They run beside this frame's
+  // drawing, which shows where the last frame's steps got to (paused: the
+  // frame is still taken, so it shows where they stopped).
+  if (!paused_) sim_target_ += std::min(real_dt, 0.1) * speed_;
+  physics_.step_to(sim_target_);
 }
 
 void Viewer::render_scene(int vw, int vh) {
@@ -480,9 +484,7 @@ void Viewer::render_scene(int vw, int vh) {
   const std::array<float, 3> wire{0.05f, 0.05f, 0.07f};
   if (moving) {
     // Per frame: one matrix per piece, one draw.
-    std::vector<Mat4> models(sim_.size());
-    for (size_t i = 0; i < sim_.size(); ++i) models[i] = sim_.model(i);
-    batch_.set_models(models);
+    batch_.set_models(physics_.frame().models);
     renderer_.draw_batch(batch_);
     if (wireframe_) renderer_.draw_batch(batch_, true, wire);
   } else {
@@ -564,8 +566,10 @@ void Viewer::draw_ui(int w, int h) {
     ImGui::Checkbox("show crack pattern", &show_pattern_);
     if (ImGui::Button("Frame all (F)", ImVec2(-1, 0))) frame_all();
     ImGui::Separator();
-    if (animating_)
-      ImGui::Text("t = %.3f s, %zu bodies, %zu moving", sim_.time(), sim_.size(), sim_.awake_count());
+    if (animating_) {
+      const SimFrame& f = physics_.frame();
+      ImGui::Text("t = %.3f s, %zu bodies, %zu moving", f.time, f.bodies, f.awake);
+    }
     ImGui::Text("camera az %.0f el %.0f dist %.3g", cam_.azimuth_deg, cam_.elevation_deg, cam_.distance);
     if (!message_.empty()) {
       if (message_error_)
@@ -773,10 +777,11 @@ void Viewer::run() {
   if (opt_.crack) {
     if (!opt_.bench) do_crack();
   }
-  if (animating_ && opt_.time > 0) sim_.advance(opt_.time);
+  Simulation& sim = physics_.sim();
+  if (animating_ && opt_.time > 0) sim.advance(opt_.time), sim_target_ = sim.time();
   if (!opt_.save_scene.empty()) {
     if (!animating_) fail_usage("--save-scene needs pieces: a pieces file, or --crack");
-    write_simulated_scene(opt_.save_scene, sim_, pieces_ ? *pieces_ : *obj_);
+    write_simulated_scene(opt_.save_scene, sim, pieces_ ? *pieces_ : *obj_);
     tool_.info("wrote " + opt_.save_scene);
   }
   if (animating_) {
@@ -784,22 +789,20 @@ void Viewer::run() {
     Bounds b = obj_->bounds();
     double far = 0.01 * length(b.hi - b.lo);
     size_t moved = 0;
-    for (size_t i = 0; i < sim_.size(); ++i) moved += length(sim_.state(i).x - sim_.body(i).centre) > far;
-    tool_.info("t = " + std::to_string(sim_.time()) + " s: " + std::to_string(sim_.size()) + " pieces, " +
+    for (size_t i = 0; i < sim.size(); ++i) moved += length(sim.state(i).x - sim.body(i).centre) > far;
+    tool_.info("t = " + std::to_string(sim.time()) + " s: " + std::to_string(sim.size()) + " pieces, " +
                std::to_string(moved) + " moved over 1% of the object's diagonal, " +
-               std::to_string(sim_.awake_count()) + " still moving");
+               std::to_string(sim.awake_count()) + " still moving");
   }
 
   if (headless_ || opt_.bench) {
     int n = opt_.frames > 0 ? opt_.frames : (opt_.bench ? 120 : 3);
-    FrameStats physics;  // the simulation's share of each animated frame
+    FrameStats physics;  // the steps of each animated frame, on the simulation's thread
     auto timed = [&](FrameStats& stats, bool animate) {
       for (int k = 0; k < n; ++k) {
         double t0 = now_s();
-        if (animate && animating_) {
-          sim_.advance(1.0 / 60.0);  // a fixed 60 Hz frame of simulation: 4 steps
-          physics.ms.push_back((now_s() - t0) * 1000.0);
-        }
+        // A fixed 60 Hz frame of simulation (4 steps), beside the drawing.
+        if (animate && animating_) sim_target_ += 1.0 / 60.0, physics_.step_to(sim_target_);
         one_frame(true);
         glFinish();
         stats.ms.push_back((now_s() - t0) * 1000.0);
@@ -833,11 +836,14 @@ void Viewer::run() {
       if (opt_.crack) {
         double t0 = now_s();
         do_crack();
-        sim_.advance(1.0 / 60.0);
+        physics_.step_ms().clear();
+        sim_target_ += 1.0 / 60.0;
+        physics_.step_to(sim_target_);
         one_frame(true);
         glFinish();
         crack_to_first_ms = (now_s() - t0) * 1000.0;
         timed(animated_frames, true);
+        physics.ms = physics_.step_ms();
         size_t piece_vertices = 0;
         piece_vertices = batch_.mesh.vertices;
         std::printf("pieces %zu triangles %zu gpu_vertices %zu draws 1\n", pieces_ ? pieces_->parts.size() : size_t(0),
@@ -850,9 +856,11 @@ void Viewer::run() {
         std::printf("animated_frame_ms mean %.3f median %.3f frames %zu\n", animated_frames.mean(),
                     animated_frames.median(), animated_frames.ms.size());
         std::printf("animated_over_static %.3f\n", animated_frames.median() / std::max(static_frames.median(), 1e-9));
-        std::printf("physics_frame_ms mean %.3f median %.3f (%ld Bullet steps of %.5f s per frame, %zu bodies)\n",
-                    physics.mean(), physics.median(), std::lround(1.0 / 60.0 / sim_.params().dt), sim_.params().dt,
-                    sim_.size());
+        const Simulation& sim = physics_.sim();
+        std::printf("physics_frame_ms mean %.3f median %.3f max %.3f (%ld Bullet steps of %.5f s per frame, %zu bodies, "
+                    "on their own thread beside the drawing)\n",
+                    physics.mean(), physics.median(), physics.ms.empty() ? 0.0 : *std::max_element(physics.ms.begin(), physics.ms.end()),
+                    std::lround(1.0 / 60.0 / sim.params().dt), sim.params().dt, sim.size());
         // The same pieces, frozen where they are: what the animation itself
         // costs (simulation + one matrix per piece) apart from the geometry.
         FrameStats frozen;

@@ -10,6 +10,7 @@
 #include "crackkit/json.hpp"
 #include "crackkit/view_math.hpp"
 #include "crackkit/view_sim.hpp"
+#include "crackkit/view_sim_thread.hpp"
 
 using namespace crackkit;
 using namespace crackkit::view;
@@ -223,6 +224,46 @@ TEST(ViewSim, LandsAndRestsDeterministically) {
     EXPECT_EQ(a.state(i).q.w, b.state(i).q.w);
     EXPECT_EQ(c.state(i).x, b.state(i).x);
   }
+}
+
+// Stepped on its own thread, the simulation makes the same run bit for bit;
+// each frame shows the poses the previous frame's steps reached (the first,
+// t = 0), and sim() hands it back only once the steps in flight are done.
+TEST(ViewSim, ThreadSteppingIsTheSameRunOneFrameLate) {
+  const Mesh ma = box({-0.2, 1.0, -0.1}, {0.2, 1.05, 0.1}), mb = box({0.1, 1.2, -0.1}, {0.3, 1.3, 0.1});
+  auto fill = [&](Simulation& sim) {
+    BodyInit a = body_from_mesh(ma);
+    a.velocity = {1.0, 0, 0.3};
+    a.angular_velocity = {2, 1, 4};
+    sim.add_body(a);
+    BodyInit c = body_from_mesh(mb);
+    c.velocity = {-1, 2, 0};
+    sim.add_body(c);
+  };
+  Simulation direct;
+  fill(direct);
+  SimulationThread thread;
+  fill(thread.sim());
+  thread.sim().prepare();
+  std::vector<Mat4> last = {direct.model(0), direct.model(1)};
+  double target = 0;
+  for (int frame = 0; frame < 150; ++frame) {
+    target += 1.0 / 60.0;
+    const SimFrame& shown = thread.step_to(target);  // the poses before this frame's steps
+    ASSERT_EQ(shown.models.size(), 2u);
+    for (size_t i = 0; i < 2; ++i)
+      for (int k = 0; k < 16; ++k) ASSERT_EQ(shown.models[i].m[k], last[i].m[k]) << "frame " << frame;
+    direct.advance(1.0 / 60.0);
+    last = {direct.model(0), direct.model(1)};
+  }
+  const Simulation& s = thread.sim();
+  EXPECT_EQ(s.time(), direct.time());
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(s.state(i).x, direct.state(i).x);
+    EXPECT_EQ(s.state(i).q.w, direct.state(i).q.w);
+  }
+  EXPECT_EQ(thread.frame().time, direct.time());  // sim() handed out: the frame is taken again
+  EXPECT_EQ(thread.step_ms().size(), 150u);
 }
 
 // Two pieces flying at each other bounce apart instead of passing through;
