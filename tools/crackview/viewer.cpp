@@ -20,7 +20,7 @@
 #include "crackkit/files.hpp"
 #include "crackkit/image.hpp"
 #include "crackkit/view_scene.hpp"
-#include "crackkit/view_sim_thread.hpp"
+#include "crackkit/view_state.hpp"
 #include "renderer.hpp"
 
 namespace crackview {
@@ -75,16 +75,15 @@ class Viewer {
   // scene
   void select(int i);
   void clear_gpu();
-  void ensure_crack_session();
+  CrackSession* crack_session();
+  void upload_pieces();
   void set_impact(const SurfaceHit& hit);
   void refresh_preview();
   void do_crack();
-  SimSetup sim_setup(std::optional<Vec3> impact, const std::string& material) const;
   void report_box_bodies();
   void reset();
   void frame_all();
   // frame
-  void advance(double real_dt);
   void render_scene(int vw, int vh);
   void draw_ui(int w, int h);
   void one_frame(bool headless);
@@ -118,25 +117,13 @@ class Viewer {
 
   std::optional<Library> library_;
   std::string library_error_;
-  std::unique_ptr<CrackSession> crack_;
-  std::optional<CrackSession::Preview> preview_;
+  std::unique_ptr<ViewState> state_;  // made once the library is read
   GpuMesh gpu_preview_, gpu_preview_lines_, gpu_marker_;
-  std::unique_ptr<SceneObject> pieces_;  // after Crack
-  // The previewed fracture's pieces and bodies, made on other cores while the
-  // preview is shown, so that Crack only starts the world (invalid: none).
-  struct Ready {
-    SceneObject pieces;
-    Simulation sim;  // its bodies, Bullet's world built
-  };
-  std::future<std::unique_ptr<Ready>> ready_;
   GpuBatch batch_;  // moving parts: the pieces after Crack, or a pieces file
-  SimulationThread physics_;
-  bool animating_ = false;
-  double sim_target_ = 0;
 
   OrbitCamera cam_;
-  bool paused_ = false, wireframe_ = false, show_pattern_ = true, help_ = false, panel_ = true;
-  float speed_ = 1.0f, force_ = 1.0f;
+  bool wireframe_ = false, show_pattern_ = true, help_ = false, panel_ = true;
+  float speed_ = 1.0f, force_ = 1.0f;  // the panel's sliders
   std::string message_;
   bool message_error_ = false;
   // mouse
@@ -145,7 +132,7 @@ class Viewer {
   // timing
   double last_frame_ = 0, fps_ = 0, frame_ms_ = 0, fps_acc_ = 0;
   int fps_frames_ = 0;
-  double last_crack_ms_ = -1, last_fracture_ms_ = -1, last_preview_ms_ = -1, preview_fracture_ms_ = -1;
+  double last_crack_ms_ = -1, last_fracture_ms_ = -1, preview_fracture_ms_ = -1;
 };
 
 void Viewer::parse_size() {
@@ -272,29 +259,23 @@ int Viewer::viewport_width() const {
 void Viewer::frame_all() {
   if (!obj_) return;
   Bounds b = obj_->bounds();
-  if (pieces_) b = pieces_->bounds();
+  if (state_->pieces()) b = state_->pieces()->bounds();
   cam_.frame(b, double(viewport_width()) / height_);
 }
 
 void Viewer::select(int i) {
   clear_gpu();
-  crack_.reset();
-  preview_.reset();
   gpu_preview_.destroy();
   gpu_preview_lines_.destroy();
   gpu_marker_.destroy();
-  pieces_.reset();
-  animating_ = false;
-  physics_.sim().clear();
   current_ = i;
   obj_ = nullptr;
   if (i >= 0 && i < int(entries_.size()) && entries_[i].obj) obj_ = entries_[i].obj.get();
   if (i < 0 && slab_) obj_ = slab_.get();
+  state_->show(obj_);
   if (!obj_) return;
   if (obj_->kind == SceneKind::Pieces) {
-    std::vector<const Mesh*> meshes;
-    for (const auto& p : obj_->parts) meshes.push_back(&p.mesh);
-    batch_ = upload_batch(meshes);
+    upload_pieces();
   } else {
     for (const auto& p : obj_->parts) gpu_parts_.push_back(upload_mesh(p.mesh, p.colour_index));
   }
@@ -307,26 +288,30 @@ void Viewer::select(int i) {
     cam_.elevation_deg = 25;
   }
   frame_all();
-  if (obj_->kind == SceneKind::Pieces) {
-    fill_simulation(physics_.sim(), *obj_, sim_setup(std::nullopt, ""));
-    report_box_bodies();
-    sim_target_ = 0;
-    animating_ = true;
-  }
   message_ = obj_->summary;
   message_error_ = false;
 }
 
-void Viewer::ensure_crack_session() {
-  if (!crack_ && obj_ && obj_->kind == SceneKind::Target) {
-    crack_ = std::make_unique<CrackSession>(*obj_);
-    for (const RepairFix& f : crack_->repairs().fixes) tool_.warn(obj_->path + ": repaired: " + f.what);
-  }
+// The moving parts (the pieces after Crack, or a pieces file) as one batch.
+void Viewer::upload_pieces() {
+  batch_.destroy();
+  const SceneObject* moving = state_->pieces() ? state_->pieces() : obj_;
+  std::vector<const Mesh*> meshes;
+  for (const auto& p : moving->parts) meshes.push_back(&p.mesh);
+  batch_ = upload_batch(meshes);
+  report_box_bodies();
+}
+
+CrackSession* Viewer::crack_session() {
+  const bool made = state_->has_session();
+  CrackSession* s = state_->session();
+  if (s && !made)
+    for (const RepairFix& f : s->repairs().fixes) tool_.warn(obj_->path + ": repaired: " + f.what);
+  return s;
 }
 
 void Viewer::set_impact(const SurfaceHit& hit) {
-  ensure_crack_session();
-  preview_.reset();
+  crack_session();
   gpu_preview_.destroy();
   gpu_preview_lines_.destroy();
   gpu_marker_.destroy();
@@ -339,143 +324,77 @@ void Viewer::set_impact(const SurfaceHit& hit) {
   gpu_marker_ = upload_lines({{hit.point - t1 * s, hit.point + t1 * s, yellow},
                               {hit.point - t2 * s, hit.point + t2 * s, yellow},
                               {hit.point, hit.point + n * (3 * s), yellow}});
-  SurfaceHit h = hit;
-  if (!library_) {
-    preview_ = CrackSession::Preview{};
-    preview_->hit = h;
-    preview_->pattern = nullptr;
-    report(opt_.library.empty() ? "impact placed; Crack needs --library LIBRARY.json" : library_error_,
-           !opt_.library.empty());
-    return;
-  }
-  ready_ = {};  // (waits for a job still running: it read the old preview)
-  FractureOptions fo = fracture_options();
   try {
-    const double t0 = now_s();
-    preview_ = crack_->preview(*library_, h, fo);
-    last_preview_ms_ = (now_s() - t0) * 1000.0;
-    preview_fracture_ms_ = preview_->result ? preview_->result->stats.seconds_total * 1000.0 : -1;
-    if (preview_->result) {
-      auto result = preview_->result;
-      const SimSetup setup = sim_setup(preview_->hit.point, library_->entries[preview_->entry].material);
-      const std::string name = obj_->name + " (cracked)";
-      ready_ = std::async(std::launch::async, [result, setup, name] {
-        auto r = std::make_unique<Ready>();
-        r->pieces = pieces_object(*result, name);
-        fill_simulation(r->sim, r->pieces, setup);
-        r->sim.prepare();
-        return r;
-      });
+    const CrackSession::Preview& p = state_->place_impact(hit, fracture_options());
+    if (!library_) {
+      report(opt_.library.empty() ? "impact placed; Crack needs --library LIBRARY.json" : library_error_,
+             !opt_.library.empty());
+      return;
     }
-    gpu_preview_ = upload_mesh_coloured(preview_->cut, preview_->cut_of);
-    gpu_preview_lines_ = upload_lines(preview_->cut_lines);
-    report("impact at (" + std::to_string(h.point.x) + ", " + std::to_string(h.point.y) + ", " +
-               std::to_string(h.point.z) + "): pattern " + library_->entries[preview_->entry].texture + "/" +
-               library_->entries[preview_->entry].material,
+    preview_fracture_ms_ = p.result ? p.result->stats.seconds_total * 1000.0 : -1;
+    gpu_preview_ = upload_mesh_coloured(p.cut, p.cut_of);
+    gpu_preview_lines_ = upload_lines(p.cut_lines);
+    report("impact at (" + std::to_string(p.hit.point.x) + ", " + std::to_string(p.hit.point.y) + ", " +
+               std::to_string(p.hit.point.z) + "): pattern " + library_->entries[p.entry].texture + "/" +
+               library_->entries[p.entry].material,
            false);
   } catch (const Error& e) {
     if (headless_) throw;
-    preview_.reset();
     report(e.message(), true);
   }
 }
 
 void Viewer::refresh_preview() {
-  if (preview_) set_impact(preview_->hit);
+  if (state_->preview() && !state_->pieces()) set_impact(state_->preview()->hit);
 }
 
 void Viewer::do_crack() {
-  if (!preview_ || !preview_->pattern) {
+  if (!state_->can_crack()) {
     report(library_ ? "click the object to place the impact first" : "Crack needs --library LIBRARY.json", true);
     return;
   }
   double t0 = now_s();
-  FractureOptions fo = fracture_options();
-  FractureResult r;
-  bool reused = false;
+  ViewState::Cracked c;
   try {
-    // The preview fractured already, with these options (a force change
-    // refreshes it): Crack shows that result.
-    reused = preview_->result != nullptr;
-    r = reused ? *preview_->result : crack_->crack(*preview_, fo);
+    c = state_->crack(fracture_options());
   } catch (const Error& e) {
     if (headless_) throw;
     report(e.message(), true);
     return;
   }
-  for (const auto& w : r.warnings) tool_.warn(w);
-  batch_.destroy();
-  const SimSetup setup = sim_setup(preview_->hit.point, library_->entries[preview_->entry].material);
-  if (reused && ready_.valid()) {
-    std::unique_ptr<Ready> ready = ready_.get();
-    pieces_ = std::make_unique<SceneObject>(std::move(ready->pieces));
-    physics_.sim() = std::move(ready->sim);
-  } else {
-    pieces_ = std::make_unique<SceneObject>(pieces_object(r, obj_->name + " (cracked)"));
-    fill_simulation(physics_.sim(), *pieces_, setup);
-  }
-  std::vector<const Mesh*> meshes;
-  for (const auto& p : pieces_->parts) meshes.push_back(&p.mesh);
-  batch_ = upload_batch(meshes);
-  report_box_bodies();
-  sim_target_ = 0;
-  animating_ = true;
-  paused_ = false;
+  for (const auto& w : c.warnings) tool_.warn(w);
+  upload_pieces();
   last_crack_ms_ = (now_s() - t0) * 1000.0;
-  last_fracture_ms_ = reused ? 0.0 : r.stats.seconds_total * 1000.0;  // reused: paid at the preview
-  const std::string took = " (fracture " + std::to_string(int(r.stats.seconds_total * 1000)) + " ms)";
-  if (headless_ && !opt_.bench) tool_.info(std::to_string(r.pieces.size()) + " pieces" + took);
+  last_fracture_ms_ = c.fracture_ms;  // 0: paid at the preview
+  const std::string took = " (fracture " + std::to_string(int(c.fracture_ms)) + " ms)";
+  if (headless_ && !opt_.bench) tool_.info(std::to_string(c.pieces) + " pieces" + took);
   // No timing in a screenshot: its bytes must not change from run to run.
-  report(std::to_string(r.pieces.size()) + " pieces" + (headless_ && !opt_.bench ? "" : took), false);
+  report(std::to_string(c.pieces) + " pieces" + (headless_ && !opt_.bench ? "" : took), false);
 }
 
-// The ground stays where it was drawn under the intact object; the pieces
-// are of the library entry's material.
-SimSetup Viewer::sim_setup(std::optional<Vec3> impact, const std::string& material) const {
-  SimSetup s;
-  s.ground_y = ground_height(obj_->bounds(), opt_.drop);
-  s.anchor_rest = opt_.anchor_rest;
-  s.impact = impact;
-  s.material = physical_material(material);
-  return s;
-}
 
 // --verbose: the bodies that collide as boxes, and why.
 void Viewer::report_box_bodies() {
-  const Simulation& sim = physics_.sim();
+  const Simulation& sim = state_->physics().sim();
   for (size_t i = 0; i < sim.size(); ++i)
     if (sim.body(i).shape == BodyShape::Box)
       tool_.info("body " + std::to_string(i) + " collides as a box: " + sim.body(i).why_box);
 }
 
 void Viewer::reset() {
-  if (pieces_) {
-    batch_.destroy();
-    pieces_.reset();
-    physics_.sim().clear();
-    animating_ = false;
-  } else if (obj_ && obj_->kind == SceneKind::Pieces) {
-    physics_.sim().reset();
-    sim_target_ = 0;
-  }
-  paused_ = false;
+  const bool cracked = state_->pieces() != nullptr;
+  state_->reset();
+  if (cracked) batch_.destroy();
 }
 
-void Viewer::advance(double real_dt) {
-  if (!animating_) return;
-  // Fixed steps behind the wall clock; at most 0.1 s per frame so a stall
-  // does not turn into a burst of simulation. They run beside this frame's
-  // drawing, which shows where the last frame's steps got to (paused: the
-  // frame is still taken, so it shows where they stopped).
-  if (!paused_) sim_target_ += std::min(real_dt, 0.1) * speed_;
-  physics_.step_to(sim_target_);
-}
 
 void Viewer::render_scene(int vw, int vh) {
   Mat4 view = cam_.view(), proj = cam_.projection(double(vw) / vh);
   renderer_.begin_frame(vw, vh, view, proj);
   if (!obj_) return;
-  bool moving = pieces_ || obj_->kind == SceneKind::Pieces;
+  const SceneObject* pieces = state_->pieces();
+  const auto& preview = state_->preview();
+  bool moving = pieces || obj_->kind == SceneKind::Pieces;
   if (obj_->kind != SceneKind::Flat) {
     Bounds b = obj_->bounds();
     double ground = ground_height(b, opt_.drop);
@@ -484,7 +403,7 @@ void Viewer::render_scene(int vw, int vh) {
   const std::array<float, 3> wire{0.05f, 0.05f, 0.07f};
   if (moving) {
     // Per frame: one matrix per piece, one draw.
-    batch_.set_models(physics_.frame().models);
+    batch_.set_models(state_->frame().models);
     renderer_.draw_batch(batch_);
     if (wireframe_) renderer_.draw_batch(batch_, true, wire);
   } else {
@@ -494,12 +413,12 @@ void Viewer::render_scene(int vw, int vh) {
     }
   }
   if (gpu_lines_.vao) renderer_.draw_lines(gpu_lines_, Mat4::identity());
-  if (!pieces_ && preview_ && show_pattern_ && gpu_preview_.vao) {
+  if (!pieces && preview && show_pattern_ && gpu_preview_.vao) {
     // The cut inside the object, seen through it, and the cracks on its surface.
     renderer_.draw(gpu_preview_, Mat4::identity(), 0.45f, /*through=*/true);
     renderer_.draw_lines(gpu_preview_lines_, Mat4::identity());
   }
-  if (!pieces_ && gpu_marker_.vao) renderer_.draw_lines(gpu_marker_, Mat4::identity(), true);
+  if (!pieces && gpu_marker_.vao) renderer_.draw_lines(gpu_marker_, Mat4::identity(), true);
 }
 
 void Viewer::draw_ui(int w, int h) {
@@ -519,7 +438,9 @@ void Viewer::draw_ui(int w, int h) {
   else
     ImGui::Text("%.1f fps  %.2f ms", fps_, frame_ms_);
   size_t tris = 0;
-  if (obj_) tris = pieces_ ? pieces_->triangle_count() : obj_->triangle_count();
+  const SceneObject* pieces = state_->pieces();
+  const auto& preview = state_->preview();
+  if (obj_) tris = pieces ? pieces->triangle_count() : obj_->triangle_count();
   ImGui::Text("%zu triangles", tris);
   ImGui::End();
 
@@ -546,28 +467,28 @@ void Viewer::draw_ui(int w, int h) {
     ImGui::Text("library: %s", library_ ? (std::to_string(library_->entries.size()) + " entries").c_str()
                                         : (opt_.library.empty() ? "none (--library)" : "error"));
     if (ImGui::SliderFloat("force", &force_, 0.1f, 5.0f, "%.2f")) refresh_preview();
-    bool can_crack = obj_ && obj_->kind == SceneKind::Target && !pieces_;
+    bool can_crack = obj_ && obj_->kind == SceneKind::Target && !pieces;
     if (can_crack) {
-      if (preview_)
-        ImGui::Text("impact %.3f %.3f %.3f", preview_->hit.point.x, preview_->hit.point.y, preview_->hit.point.z);
+      if (preview)
+        ImGui::Text("impact %.3f %.3f %.3f", preview->hit.point.x, preview->hit.point.y, preview->hit.point.z);
       else
         ImGui::TextDisabled("click the object to place the impact");
     }
-    ImGui::BeginDisabled(!can_crack || !preview_ || !preview_->pattern);
+    ImGui::BeginDisabled(!state_->can_crack());
     if (ImGui::Button("Crack", ImVec2(-1, 0))) do_crack();
     ImGui::EndDisabled();
     if (last_crack_ms_ >= 0 && !(headless_ && !opt_.bench)) ImGui::Text("last crack: %.1f ms", last_crack_ms_);
     ImGui::Separator();
-    if (ImGui::Button(paused_ ? "Continue" : "Pause", ImVec2(135, 0))) paused_ = !paused_;
+    if (ImGui::Button(state_->paused() ? "Continue" : "Pause", ImVec2(135, 0))) state_->set_paused(!state_->paused());
     ImGui::SameLine();
     if (ImGui::Button("Reset", ImVec2(-1, 0))) reset();
-    ImGui::SliderFloat("speed", &speed_, 0.0f, 2.0f, "%.2fx");
+    if (ImGui::SliderFloat("speed", &speed_, 0.0f, 2.0f, "%.2fx")) state_->set_speed(speed_);
     ImGui::Checkbox("wireframe (W)", &wireframe_);
     ImGui::Checkbox("show crack pattern", &show_pattern_);
     if (ImGui::Button("Frame all (F)", ImVec2(-1, 0))) frame_all();
     ImGui::Separator();
-    if (animating_) {
-      const SimFrame& f = physics_.frame();
+    if (state_->animating()) {
+      const SimFrame& f = state_->frame();
       ImGui::Text("t = %.3f s, %zu bodies, %zu moving", f.time, f.bodies, f.awake);
     }
     ImGui::Text("camera az %.0f el %.0f dist %.3g", cam_.azimuth_deg, cam_.elevation_deg, cam_.distance);
@@ -615,7 +536,7 @@ void Viewer::one_frame(bool headless) {
     fps_acc_ = 0;
     fps_frames_ = 0;
   }
-  if (!headless) advance(dt);
+  if (!headless) state_->advance(dt);
   if (headless) offscreen_.bind();
   glfwGetWindowSize(win_, &width_, &height_);
   int fbw, fbh;
@@ -637,7 +558,8 @@ FractureOptions Viewer::fracture_options() const {
   fo.seed = opt_.seed;
   fo.material = opt_.material;
   fo.texture = opt_.texture;
-  if (fo.texture.empty() && library_ && crack_) fo.texture = target_texture_in_library(crack_->mesh(), *library_);
+  const CrackSession* session = state_->has_session() ? state_->session() : nullptr;
+  if (fo.texture.empty() && library_ && session) fo.texture = target_texture_in_library(session->mesh(), *library_);
   return fo;
 }
 
@@ -653,11 +575,10 @@ void Viewer::screenshot() {
 }
 
 void Viewer::pick_at(double x, double y) {
-  if (!obj_ || obj_->kind != SceneKind::Target || pieces_) return;
+  if (!obj_ || obj_->kind != SceneKind::Target || state_->pieces()) return;
   if (x >= viewport_width()) return;
-  ensure_crack_session();
   Ray r = cam_.ray(x, y, viewport_width(), height_);
-  auto hit = crack_->pick(r);
+  auto hit = crack_session()->pick(r);
   if (!hit) {
     report("no surface under the cursor", false);
     return;
@@ -718,7 +639,7 @@ void Viewer::on_key(GLFWwindow* w, int key, int, int action, int) {
     case GLFW_KEY_F1: v->help_ = !v->help_; break;
     case GLFW_KEY_F: v->frame_all(); break;
     case GLFW_KEY_W: v->wireframe_ = !v->wireframe_; break;
-    case GLFW_KEY_SPACE: v->paused_ = !v->paused_; break;
+    case GLFW_KEY_SPACE: v->state_->set_paused(!v->state_->paused()); break;
     case GLFW_KEY_R: v->reset(); break;
     case GLFW_KEY_C: v->do_crack(); break;
     default: break;
@@ -751,6 +672,8 @@ void Viewer::run() {
     if (!opt_.screenshot.empty()) check_not_same_file(opt_.screenshot, opt_.save_scene);
   }
   load_files();
+  state_ = std::make_unique<ViewState>(ViewSettings{opt_.drop, opt_.anchor_rest}, library_ ? &*library_ : nullptr);
+  state_->set_speed(opt_.speed);
   open_window();
   wireframe_ = opt_.wireframe;
   show_pattern_ = !opt_.hide_pattern;
@@ -764,27 +687,26 @@ void Viewer::run() {
   }
   if (!imp.empty()) {
     if (!obj_ || obj_->kind != SceneKind::Target) fail_usage("--impact needs a target mesh to hit");
-    ensure_crack_session();
-    set_impact(crack_->snap({imp[0], imp[1], imp[2]}));
+    set_impact(crack_session()->snap({imp[0], imp[1], imp[2]}));
   }
   if (!click.empty()) {
     if (!obj_ || obj_->kind != SceneKind::Target) fail_usage("--click needs a target mesh to hit");
     pick_at(click[0], click[1]);
-    if (!preview_) fail_input(obj_->path, "--click " + opt_.click + ": no surface under that pixel");
+    if (!state_->preview()) fail_input(obj_->path, "--click " + opt_.click + ": no surface under that pixel");
   }
   FrameStats static_frames, animated_frames;
   double crack_to_first_ms = -1;
   if (opt_.crack) {
     if (!opt_.bench) do_crack();
   }
-  Simulation& sim = physics_.sim();
-  if (animating_ && opt_.time > 0) sim.advance(opt_.time), sim_target_ = sim.time();
+  if (opt_.time > 0) state_->advance_now(opt_.time);
+  const Simulation& sim = state_->physics().sim();
   if (!opt_.save_scene.empty()) {
-    if (!animating_) fail_usage("--save-scene needs pieces: a pieces file, or --crack");
-    write_simulated_scene(opt_.save_scene, sim, pieces_ ? *pieces_ : *obj_);
+    if (!state_->animating()) fail_usage("--save-scene needs pieces: a pieces file, or --crack");
+    write_simulated_scene(opt_.save_scene, sim, state_->pieces() ? *state_->pieces() : *obj_);
     tool_.info("wrote " + opt_.save_scene);
   }
-  if (animating_) {
+  if (state_->animating()) {
     // How far the pieces have gone apart (tests and --verbose read this).
     Bounds b = obj_->bounds();
     double far = 0.01 * length(b.hi - b.lo);
@@ -802,7 +724,7 @@ void Viewer::run() {
       for (int k = 0; k < n; ++k) {
         double t0 = now_s();
         // A fixed 60 Hz frame of simulation (4 steps), beside the drawing.
-        if (animate && animating_) sim_target_ += 1.0 / 60.0, physics_.step_to(sim_target_);
+        if (animate) state_->advance(1.0 / 60.0);
         one_frame(true);
         glFinish();
         stats.ms.push_back((now_s() - t0) * 1000.0);
@@ -825,7 +747,7 @@ void Viewer::run() {
       // click (the preview's fracture, measured here) and a look at the
       // preview (the static frames, while the pieces' bodies are made) before
       // Crack. The --impact at start-up made the session.
-      if (opt_.crack && preview_) refresh_preview();
+      if (opt_.crack) refresh_preview();
       timed(static_frames, false);
       size_t gpu_vertices = 0;
       for (const auto& g : gpu_parts_) gpu_vertices += g.vertices;
@@ -836,27 +758,27 @@ void Viewer::run() {
       if (opt_.crack) {
         double t0 = now_s();
         do_crack();
-        physics_.step_ms().clear();
-        sim_target_ += 1.0 / 60.0;
-        physics_.step_to(sim_target_);
+        state_->physics().step_ms().clear();
+        state_->advance(1.0 / 60.0);
         one_frame(true);
         glFinish();
         crack_to_first_ms = (now_s() - t0) * 1000.0;
         timed(animated_frames, true);
-        physics.ms = physics_.step_ms();
+        physics.ms = state_->physics().step_ms();
         size_t piece_vertices = 0;
         piece_vertices = batch_.mesh.vertices;
-        std::printf("pieces %zu triangles %zu gpu_vertices %zu draws 1\n", pieces_ ? pieces_->parts.size() : size_t(0),
-                    pieces_ ? pieces_->triangle_count() : size_t(0), piece_vertices);
+        const SceneObject* pieces = state_->pieces();
+        std::printf("pieces %zu triangles %zu gpu_vertices %zu draws 1\n", pieces ? pieces->parts.size() : size_t(0),
+                    pieces ? pieces->triangle_count() : size_t(0), piece_vertices);
         std::printf("impact_to_preview_ms %.3f (fracture %.3f: made with the preview, which draws its cut; Crack shows it)\n",
-                    last_preview_ms_, preview_fracture_ms_);
+                    state_->preview_ms(), preview_fracture_ms_);
         std::printf("crack_to_first_frame_ms %.3f (fracture %.3f, pieces to GPU + bodies %.3f, first frame %.3f)\n",
                     crack_to_first_ms, last_fracture_ms_, last_crack_ms_ - last_fracture_ms_,
                     crack_to_first_ms - last_crack_ms_);
         std::printf("animated_frame_ms mean %.3f median %.3f frames %zu\n", animated_frames.mean(),
                     animated_frames.median(), animated_frames.ms.size());
         std::printf("animated_over_static %.3f\n", animated_frames.median() / std::max(static_frames.median(), 1e-9));
-        const Simulation& sim = physics_.sim();
+        const Simulation& sim = state_->physics().sim();
         std::printf("physics_frame_ms mean %.3f median %.3f max %.3f (%ld Bullet steps of %.5f s per frame, %zu bodies, "
                     "on their own thread beside the drawing)\n",
                     physics.mean(), physics.median(), physics.ms.empty() ? 0.0 : *std::max_element(physics.ms.begin(), physics.ms.end()),
