@@ -5,7 +5,9 @@
 // frame right after Crack shows the pieces at once (at t = 0, where they
 // broke), their motion starting with the next. The steps themselves are the
 // Simulation's fixed steps, in the same order: a run is the same run, only
-// drawn one frame later.
+// drawn one frame later. The thread runs at a lower priority than the
+// drawing (nice +10): where the cores also draw (a software renderer) the
+// steps fill the gaps the drawing leaves.
 #pragma once
 #include <condition_variable>
 #include <mutex>

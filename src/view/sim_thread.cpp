@@ -2,6 +2,8 @@
 #include "crackkit/view_sim_thread.hpp"
 
 #include <chrono>
+#include <sys/resource.h>
+#include <unistd.h>
 
 namespace crackkit::view {
 
@@ -60,6 +62,12 @@ const SimFrame& SimulationThread::step_to(double seconds) {
 }
 
 void SimulationThread::loop() {
+  // Below the drawing (Linux: a thread's own nice value): on a machine whose
+  // cores also draw (Mesa's llvmpipe), the steps take what the drawing leaves
+  // rather than slowing every frame; a frame waits for them only when they
+  // are still running once it is drawn. (Raising one's own nice value needs
+  // no privilege; a failure leaves the thread as it was.)
+  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
   std::unique_lock<std::mutex> lock(m_);
   for (;;) {
     cv_.wait(lock, [this] { return busy_ || quit_; });
