@@ -743,11 +743,16 @@ void Viewer::run() {
       for (int k = 0; k < n; ++k) one_frame(true);
       glFinish();
     } else {
-      // As a user does: the object loaded, its crack session warm, then the
+      // As a user does: the object loaded and looked at for a moment (half
+      // a second of frames, not timed), its crack session warm, then the
       // click (the preview's fracture, measured here) and a look at the
       // preview (the static frames, while the pieces' bodies are made) before
       // Crack. The --impact at start-up made the session.
-      if (opt_.crack) refresh_preview();
+      if (opt_.crack) {
+        for (int k = 0; k < 30; ++k) one_frame(true);
+        glFinish();
+        refresh_preview();
+      }
       timed(static_frames, false);
       size_t gpu_vertices = 0;
       for (const auto& g : gpu_parts_) gpu_vertices += g.vertices;
