@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "crackkit/fracture.hpp"
+#include "crackkit/impact.hpp"
 #include "crackkit/mesh.hpp"
 #include "crackkit/pattern.hpp"
 #include "crackkit/repair.hpp"
@@ -124,6 +125,7 @@ class CrackSession {
     size_t entry = 0;
     const Pattern* pattern = nullptr;
     const FracturePattern* prepared = nullptr;  // null when fracture refuses the pattern (crack throws why)
+    std::exception_ptr refused;                 // why
     Placement placement;
     // The fracture at this impact, made with the preview (what Crack shows
     // then; null when fracture refuses the target or the pattern: crack()
@@ -146,13 +148,7 @@ class CrackSession {
   std::unique_ptr<TargetQueries> queries_;  // on mesh_
   std::unique_ptr<FractureTarget> prepared_;  // on mesh_; null when fracture refuses the target
   std::exception_ptr prepare_error_;
-  struct CachedPattern {
-    std::string path;
-    std::unique_ptr<Pattern> pattern;
-    std::unique_ptr<FracturePattern> prepared;  // on *pattern; null when fracture refuses it
-    std::exception_ptr error;
-  };
-  std::vector<CachedPattern> patterns_;
+  PatternCache patterns_;  // read and prepared once each
 };
 
 }  // namespace crackkit::view

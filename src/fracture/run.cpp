@@ -10,6 +10,7 @@
 #include "crackkit/error.hpp"
 #include "crackkit/files.hpp"
 #include "crackkit/fracture.hpp"
+#include "crackkit/impact.hpp"
 #include "crackkit/image.hpp"
 #include "crackkit/version.hpp"
 
@@ -234,7 +235,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
   FractureResult result;
   Json impacts = Json::array();
   Placement first_pl;
-  std::map<std::string, Pattern> cache;
+  PatternCache patterns;
   std::vector<std::pair<bool, Vec3>> asked;  // (is ray, point)
   if (job.ray) asked.push_back({true, {}});
   for (Vec3 p : job.impacts) asked.push_back({false, p});
@@ -259,25 +260,25 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
       }
       req = Json{{"point", vec(asked[i].second)}};
     }
-    Vec2 uv = surface_uv(queries, hit);
-    std::string pattern_path = job.pattern;
-    Json entry = nullptr;
-    if (!job.library.empty()) {
-      size_t e = choose_library_entry(lib, tex, job.options.material, uv);
-      pattern_path = lib.entries[e].pattern;
-      entry = Json{{"index", e},
-                   {"texture", lib.entries[e].texture},
-                   {"material", lib.entries[e].material},
-                   {"impact_uv", Json::array({lib.entries[e].impact.x, lib.entries[e].impact.y})}};
-    }
-    auto it = cache.find(pattern_path);
-    if (it == cache.end()) it = cache.emplace(pattern_path, read_pattern(pattern_path)).first;
-    const Pattern& pat = it->second;
     FractureOptions opt = job.options;
+    opt.texture = tex;
     opt.resolve_self_intersections = opt.resolve_self_intersections && job.repair;
     opt.keep_broken_components = opt.keep_broken_components && job.repair;
     if (!opt.spin_deg) opt.seed = job.options.seed + i;  // each impact its own spin, still seeded
-    Placement pl = place_pattern(queries, pat, hit, job.direction, opt, &ref);
+    const ResolvedImpact impact = resolve_impact(queries, hit, job.library.empty() ? nullptr : &lib, job.pattern,
+                                                 patterns, false, job.direction, opt, &ref);
+    const Vec2 uv = impact.uv;
+    const std::string& pattern_path = impact.pattern->path;
+    const Pattern& pat = *impact.pattern->pattern;
+    const Placement& pl = impact.placement;
+    Json entry = nullptr;
+    if (impact.entry) {
+      const LibraryEntry& e = lib.entries[*impact.entry];
+      entry = Json{{"index", *impact.entry},
+                   {"texture", e.texture},
+                   {"material", e.material},
+                   {"impact_uv", Json::array({e.impact.x, e.impact.y})}};
+    }
     if (i == 0) {
       first_pl = pl;
       try {

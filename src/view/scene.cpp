@@ -370,25 +370,8 @@ CrackSession::CrackSession(const SceneObject& target) {
   }
 }
 
-std::optional<SurfaceHit> CrackSession::pick(const Ray& ray) const {
-  auto h = queries_->bvh().intersect(ray);
-  if (!h) return std::nullopt;
-  SurfaceHit s;
-  s.point = h->point;
-  s.triangle = h->triangle;
-  s.barycentric = {1 - h->u - h->v, h->u, h->v};
-  s.distance = h->t;
-  // Outward normal: the interpolated one when the mesh has normals, else the
-  // face's own (its winding is outward for a closed target).
-  const auto& t = mesh_.triangles[h->triangle];
-  Vec3 n;
-  if (mesh_.has_normals())
-    n = mesh_.normals[t[0]] * s.barycentric.x + mesh_.normals[t[1]] * s.barycentric.y + mesh_.normals[t[2]] * s.barycentric.z;
-  if (length(n) == 0)
-    n = cross(mesh_.positions[t[1]] - mesh_.positions[t[0]], mesh_.positions[t[2]] - mesh_.positions[t[0]]);
-  s.normal = normalized(n);
-  return s;
-}
+// As fracture --ray finds its hit (its outward normal included).
+std::optional<SurfaceHit> CrackSession::pick(const Ray& ray) const { return ray_hit(*queries_, ray.origin, ray.dir); }
 
 SurfaceHit CrackSession::snap(Vec3 p) const {
   const Bounds& b = queries_->bounds();
@@ -397,26 +380,13 @@ SurfaceHit CrackSession::snap(Vec3 p) const {
 
 CrackSession::Preview CrackSession::preview(const Library& lib, const SurfaceHit& hit, const FractureOptions& opt) {
   Preview pv;
+  const ResolvedImpact impact = resolve_impact(*queries_, hit, &lib, "", patterns_, true, std::nullopt, opt);
   pv.hit = hit;
-  pv.entry = choose_library_entry(lib, opt.texture, opt.material, surface_uv(*queries_, hit));
-  const std::string& path = lib.entries[pv.entry].pattern;
-  const CachedPattern* cached = nullptr;
-  for (const auto& c : patterns_)
-    if (c.path == path) cached = &c;
-  if (!cached) {
-    CachedPattern c{path, std::make_unique<Pattern>(read_pattern(path)), nullptr, nullptr};
-    try {
-      c.prepared = std::make_unique<FracturePattern>(*c.pattern);
-    } catch (const Error&) {
-      c.error = std::current_exception();
-    }
-    patterns_.push_back(std::move(c));
-    cached = &patterns_.back();
-  }
-  const Pattern* pat = cached->pattern.get();
-  pv.pattern = pat;
-  pv.prepared = cached->prepared.get();
-  pv.placement = place_pattern(*queries_, *pat, hit, std::nullopt, opt);
+  pv.entry = *impact.entry;
+  pv.pattern = impact.pattern->pattern.get();
+  pv.prepared = impact.pattern->prepared.get();
+  pv.refused = impact.pattern->refused;
+  pv.placement = impact.placement;
   try {
     pv.result = std::make_shared<const FractureResult>(crack(pv, opt));
   } catch (const Error&) {
@@ -456,9 +426,7 @@ CrackSession::Preview CrackSession::preview(const Library& lib, const SurfaceHit
 
 FractureResult CrackSession::crack(const Preview& p, const FractureOptions& opt) const {
   if (!prepared_) std::rethrow_exception(prepare_error_);
-  if (!p.prepared)
-    for (const auto& c : patterns_)
-      if (c.pattern.get() == p.pattern && c.error) std::rethrow_exception(c.error);
+  if (!p.prepared && p.refused) std::rethrow_exception(p.refused);
   return p.prepared ? fracture(*prepared_, *p.prepared, p.placement, opt)
                     : fracture(*prepared_, *p.pattern, p.placement, opt);
 }
