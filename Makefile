@@ -52,8 +52,12 @@ bench: build
 	@mkdir -p $(OUT)/bench
 	BENCH_JOBS=$(JOBS) bash bench/run.sh $(BIN) $(OUT)/bench
 
-install: build
+# The tools, libcrackkit (headers, CMake package, pkg-config file), the
+# modules, a man page per tool, and the bundled pattern library in
+# PREFIX/share/crackkit/library (docs/api.md).
+install: lib
 	cmake --install $(BUILD) --prefix $(PREFIX)
+	python3 scripts/install_library.py $(OUT)/lib/library.json $(PREFIX)/share/crackkit/library
 
 clean:
 	rm -rf build build-san build-fuzz $(OUT)

@@ -73,3 +73,48 @@ crackkit_component(fracture crackkit_cells crackkit_core CGAL::CGAL)
 # rigid bodies),
 # so it can be unit-tested; the GLFW/OpenGL program is tools/crackview.
 crackkit_component(view crackkit_fracture crackkit_cells crackkit_core PkgConfig::BULLET)
+
+# libcrackkit: what a game or an engine links to break meshes at run time
+# (docs/api.md): load a pattern library, resolve an impact, fracture a mesh
+# in memory, write the pieces. One shared library of the core, cells and
+# fracture components, built from the same objects as the tools (which link
+# the static components and so start in milliseconds): those are compiled
+# position-independent, without semantic interposition so that calls inside
+# the library stay direct and inlinable.
+foreach(component core cells fracture)
+  set_target_properties(crackkit_${component} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(crackkit_${component} PRIVATE -fno-semantic-interposition)
+endforeach()
+add_library(crackkit SHARED crackkit/crackkit.hpp)
+set_target_properties(crackkit PROPERTIES LINKER_LANGUAGE CXX VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR} LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+# Every object of the three archives (a program may call any public function),
+# then the archives themselves for their dependencies (OpenMesh, tinygltf,
+# GMP, ...). (CMake's WHOLE_ARCHIVE feature refuses an archive that also
+# comes in through another's dependencies.)
+target_link_libraries(crackkit PRIVATE
+  -Wl,--whole-archive $<TARGET_FILE:crackkit_fracture> $<TARGET_FILE:crackkit_cells> $<TARGET_FILE:crackkit_core>
+  -Wl,--no-whole-archive crackkit_fracture)
+target_link_libraries(crackkit PUBLIC nlohmann_json::nlohmann_json)
+target_include_directories(crackkit INTERFACE $<INSTALL_INTERFACE:include>)
+target_compile_features(crackkit INTERFACE cxx_std_20)
+# The public API and every header it includes (docs/api.md); the install
+# test compiles a program against exactly these.
+set(CRACKKIT_PUBLIC_HEADERS crackkit bvh error fracture geometry impact json mesh pattern repair vec)
+foreach(h ${CRACKKIT_PUBLIC_HEADERS})
+  install(FILES crackkit/${h}.hpp DESTINATION include/crackkit)
+endforeach()
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gen/crackkit/version.hpp DESTINATION include/crackkit)
+install(TARGETS crackkit EXPORT crackkitTargets LIBRARY DESTINATION lib)
+install(EXPORT crackkitTargets NAMESPACE crackkit:: DESTINATION lib/cmake/crackkit)
+include(CMakePackageConfigHelpers)
+set(CRACKKIT_SHARE_DIR share/crackkit)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/crackkitConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/crackkitConfig.cmake INSTALL_DESTINATION lib/cmake/crackkit
+  PATH_VARS CRACKKIT_SHARE_DIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/crackkitConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/crackkitConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/crackkitConfigVersion.cmake
+  DESTINATION lib/cmake/crackkit)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/crackkit.pc.in ${CMAKE_CURRENT_BINARY_DIR}/crackkit.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/crackkit.pc DESTINATION lib/pkgconfig)

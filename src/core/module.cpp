@@ -30,9 +30,24 @@ std::string one_line(std::string e) {
   return e;
 }
 
+// The folder of the shared object this code is in, when it is a shared
+// library (libcrackkit.so in PREFIX/lib: its modules are in
+// PREFIX/lib/crackkit/, wherever the program that links it lives); "" in a
+// tool, which links crackkit statically.
+std::string library_dir() {
+  Dl_info info{};
+  if (!::dladdr(reinterpret_cast<void*>(&library_dir), &info) || !info.dli_fname || !info.dli_fbase) return "";
+  const std::string self = info.dli_fname, exe = exe_dir();
+  const size_t slash = self.rfind('/');
+  if (slash == std::string::npos) return "";
+  const std::string dir = self.substr(0, slash);
+  return dir == exe ? "" : dir;
+}
+
 // Where a module or helper program `file_name` may be: $env_var when set, else
 // build/bin/tool -> build/lib/crackkit/, PREFIX/bin/tool -> PREFIX/lib/crackkit/,
-// then the installed PREFIX/lib/crackkit/.
+// PREFIX/lib/libcrackkit.so -> PREFIX/lib/crackkit/, then the PREFIX/lib/crackkit/
+// the build was configured for.
 std::vector<std::string> module_candidates(const char* file_name, const char* env_var) {
   std::vector<std::string> tries;
   if (const char* env = std::getenv(env_var); env && *env) {
@@ -40,6 +55,7 @@ std::vector<std::string> module_candidates(const char* file_name, const char* en
   } else {
     std::string dir = exe_dir();
     if (!dir.empty()) tries.push_back(dir + "/../lib/crackkit/" + file_name);
+    if (std::string lib = library_dir(); !lib.empty()) tries.push_back(lib + "/crackkit/" + file_name);
     if (*CRACKKIT_MODULE_DIR_INSTALLED) tries.push_back(std::string(CRACKKIT_MODULE_DIR_INSTALLED) + "/" + file_name);
   }
   return tries;

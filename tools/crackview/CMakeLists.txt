@@ -11,3 +11,4 @@ target_link_libraries(crackview PRIVATE crackkit_view crackkit_fracture crackkit
   PkgConfig::IMGUI glfw OpenGL::GL GLEW::GLEW ${CMAKE_DL_LIBS})
 set_target_properties(crackview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 install(TARGETS crackview RUNTIME DESTINATION bin)
+crackkit_man_page(crackview)
