@@ -1,4 +1,4 @@
-// Geometry basics shared by every stage (issue 14's core geometry module):
+// Geometry basics shared by every stage (docs/architecture.md, "core"):
 // bounding boxes, barycentric coordinates, closest point on a triangle and
 // ray-triangle intersection, all in plain double arithmetic. The triangle BVH
 // built on them (ray and closest-point queries) is crackkit/bvh.hpp.

@@ -1,4 +1,4 @@
-// The naive baseline the benchmark compares with (issue 5): one CGAL boolean of
+// The naive baseline the benchmark compares with: one CGAL boolean of
 // the whole target per crack volume. Positions only; used by bench_fracture
 // and as an independent cross-check of the volumes in tests.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
