@@ -184,6 +184,17 @@ double lowest_point(const Simulation& sim, size_t i, const Mesh& m) {
   return y;
 }
 
+// Two thrown boxes, the first spinning.
+static void add_thrown_boxes(Simulation& sim, const Mesh& ma, const Mesh& mb) {
+  BodyInit a = body_from_mesh(ma);
+  a.velocity = {1.0, 0, 0.3};
+  a.angular_velocity = {2, 1, 4};
+  sim.add_body(a);
+  BodyInit c = body_from_mesh(mb);
+  c.velocity = {-1, 2, 0};
+  sim.add_body(c);
+}
+
 // Pieces dropped on the ground stop on it (never sink through), come to
 // rest and sleep; a second run, and a reset() run, give identical states.
 TEST(ViewSim, LandsAndRestsDeterministically) {
@@ -198,13 +209,7 @@ TEST(ViewSim, LandsAndRestsDeterministically) {
   };
   auto make = [&] {
     Simulation sim;
-    BodyInit a = body_from_mesh(ma);
-    a.velocity = {1.0, 0, 0.3};
-    a.angular_velocity = {2, 1, 4};
-    sim.add_body(a);
-    BodyInit c = body_from_mesh(mb);
-    c.velocity = {-1, 2, 0};
-    sim.add_body(c);
+    add_thrown_boxes(sim, ma, mb);
     return sim;
   };
   Simulation a = make();
@@ -231,19 +236,10 @@ TEST(ViewSim, LandsAndRestsDeterministically) {
 // t = 0), and sim() hands it back only once the steps in flight are done.
 TEST(ViewSim, ThreadSteppingIsTheSameRunOneFrameLate) {
   const Mesh ma = box({-0.2, 1.0, -0.1}, {0.2, 1.05, 0.1}), mb = box({0.1, 1.2, -0.1}, {0.3, 1.3, 0.1});
-  auto fill = [&](Simulation& sim) {
-    BodyInit a = body_from_mesh(ma);
-    a.velocity = {1.0, 0, 0.3};
-    a.angular_velocity = {2, 1, 4};
-    sim.add_body(a);
-    BodyInit c = body_from_mesh(mb);
-    c.velocity = {-1, 2, 0};
-    sim.add_body(c);
-  };
   Simulation direct;
-  fill(direct);
+  add_thrown_boxes(direct, ma, mb);
   SimulationThread thread;
-  fill(thread.sim());
+  add_thrown_boxes(thread.sim(), ma, mb);
   thread.sim().prepare();
   std::vector<Mat4> last = {direct.model(0), direct.model(1)};
   double target = 0;
