@@ -34,4 +34,5 @@ crackkit_tool(crackdiff crackkit_core)
 # crackdata writes the bundled 8/16-bit textures through OpenImageIO itself
 # (not a pipeline stage: its start-up cost is paid once per data refresh).
 crackkit_tool(crackdata crackkit_core OpenImageIO::OpenImageIO)
+target_sources(crackdata PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/crackdata/meshes.cpp)
 add_subdirectory(crackview)
