@@ -945,7 +945,7 @@ const Pattern& FracturePattern::pattern() const { return *data_->pattern; }
 
 FractureResult fracture(const FractureTarget& prepared, const Pattern& pattern, const Placement& pl,
                         const FractureOptions& opt) {
-  if (!(opt.density > 0)) fail_usage("--density: must be positive");
+  if (!(opt.density > 0)) fail_usage("the density must be positive");
   auto t0 = Clock::now();
   FracturePattern pp(pattern);
   double prepare = secs_since(t0);
@@ -1098,7 +1098,7 @@ namespace {
 FractureResult fracture_once(const Source& src, const Pattern& pattern, const Walls& topology, const Placement& pl,
                              const FractureOptions& opt) {
   auto t0 = Clock::now();
-  if (!(opt.density > 0)) fail_usage("--density: must be positive");
+  if (!(opt.density > 0)) fail_usage("the density must be positive");
   const Mesh& target = *src.mesh;
   const bool closed = src.closed;
   const Bounds& tb = src.bounds;

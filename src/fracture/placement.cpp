@@ -164,14 +164,14 @@ namespace {
 template <class TargetBounds, class RayFn>
 Placement place(TargetBounds target_bounds, RayFn ray, const Pattern& pattern, const SurfaceHit& hit,
                 std::optional<Vec3> direction, const FractureOptions& opt, const Bounds* reference_bounds) {
-  if (!(opt.force > 0) || !std::isfinite(opt.force)) fail_usage("--force: must be a positive number");
+  if (!(opt.force > 0) || !std::isfinite(opt.force)) fail_usage("the force must be a positive number");
   Placement pl;
   pl.origin = hit.point;
   Vec3 d = direction ? *direction : -hit.normal;
   if (direction && !(length(d) > 0 && std::isfinite(length(d))))
-    fail_usage("--direction: the impact direction is a zero vector");
+    fail_usage("the impact direction is a zero vector");
   if (!(length(d) > 0 && std::isfinite(length(d))))
-    fail_input("", "the surface normal at the impact is undefined (a degenerate triangle there); give --direction");
+    fail_input("", "the surface normal at the impact is undefined (a degenerate triangle there); give the impact a direction");
   d = normalized(d);
   pl.direction = d;
   // x: the world axis least aligned with the direction, made orthogonal to it.
