@@ -420,41 +420,16 @@ void write_pattern(const LoftedPattern& lp, Json pj, const std::vector<std::stri
   }
 }
 
-void run_crackmesh(const MeshOptions& o) {
-  if (o.library) {
-    if (o.inputs.empty()) fail_usage("--library needs at least one PATTERN.json");
-    for (const std::string& in : o.inputs) check_not_same_file(in, o.output);
-    Json j = library_json(o.output, o.inputs);
-    write_file_atomic(o.output, dump_canonical(j));
-    return;
-  }
-  if (o.inputs.size() != 1) fail_usage("give exactly one CELLS.json (or --library with PATTERN.json files)");
-  const std::string& input = o.inputs[0];
-  const std::string json_path = pattern_json_path(o.output, o.json);
-  check_not_same_file(input, o.output);
-  check_not_same_file(input, json_path);
-  check_pattern_side_file(json_path);
-  const std::string file = display_name(input);
-  std::string bytes = read_file(input);
-  Json j = parse_json(bytes, file);
-  check_header(j, "crackkit.cells", 1, file);
-  CellsDoc d = cells_from_json(j, file);
+MeshedPattern mesh_pattern(const CellsDoc& d, const std::string& file, const MeshParams& o) {
   if (!(o.simplify >= 0) || !std::isfinite(o.simplify))
-    fail_usage("--simplify: the tolerance must be a finite number >= 0 (grid units)");
+    fail_usage("the simplification tolerance must be a finite number >= 0 (grid units)");
   if (o.walls != "auto" && o.walls != "loft" && o.walls != "straight")
-    fail_usage("--walls: \"" + o.walls + "\" is not auto, loft or straight");
-
+    fail_usage("walls: \"" + o.walls + "\" is not auto, loft or straight");
   // One pattern from the chains simplified with tolerance tol: the chains
   // are simplified before any loft, so every variant (full, partial,
   // straight) lofts the same simplified chains.
-  struct Built {
-    LoftedPattern lp;
-    std::string walls, reason, warning;
-    size_t lofted_layers = 1;
-    SimplifyStats simp;
-  };
   auto build = [&](double tol) {
-    Built b;
+    MeshedPattern b;
     CellsDoc s = d;
     b.simp = simplify_chains(s, tol);
     b.lp = loft_cells(s, file, o.walls == "straight");
@@ -498,7 +473,7 @@ void run_crackmesh(const MeshOptions& o) {
     }
     return b;
   };
-  Built best = build(o.simplify);
+  MeshedPattern best = build(o.simplify);
   // The wall budget: a pattern with many short chains (glassy textures) can
   // stay over it at the asked tolerance; coarser tolerances are tried, up to
   // 4 times the asked one, and the first pattern within budget (else the
@@ -507,15 +482,51 @@ void run_crackmesh(const MeshOptions& o) {
   for (double tol = o.simplify; o.wall_budget > 0 && o.simplify > 0 && best.lp.wall_triangles > o.wall_budget &&
                                 tol < max_tol;) {
     tol = std::min(tol * 1.25, max_tol);
-    Built b = build(tol);
+    MeshedPattern b = build(tol);
     if (b.lp.wall_triangles < best.lp.wall_triangles) best = std::move(b);
   }
+  if (o.wall_budget > 0 && best.lp.wall_triangles > o.wall_budget) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%zu wall triangles, over the budget of %zu even at tolerance %g",
+                  best.lp.wall_triangles, o.wall_budget, best.simp.tolerance);
+    best.budget_warning = buf;
+  }
+  return best;
+}
+
+void run_crackmesh(const MeshOptions& o) {
+  if (o.library) {
+    if (o.inputs.empty()) fail_usage("--library needs at least one PATTERN.json");
+    for (const std::string& in : o.inputs) check_not_same_file(in, o.output);
+    Json j = library_json(o.output, o.inputs);
+    write_file_atomic(o.output, dump_canonical(j));
+    return;
+  }
+  if (o.inputs.size() != 1) fail_usage("give exactly one CELLS.json (or --library with PATTERN.json files)");
+  const std::string& input = o.inputs[0];
+  const std::string json_path = pattern_json_path(o.output, o.json);
+  check_not_same_file(input, o.output);
+  check_not_same_file(input, json_path);
+  check_pattern_side_file(json_path);
+  const std::string file = display_name(input);
+  std::string bytes = read_file(input);
+  Json j = parse_json(bytes, file);
+  check_header(j, "crackkit.cells", 1, file);
+  CellsDoc d = cells_from_json(j, file);
+  if (!(o.simplify >= 0) || !std::isfinite(o.simplify))
+    fail_usage("--simplify: the tolerance must be a finite number >= 0 (grid units)");
+  if (o.walls != "auto" && o.walls != "loft" && o.walls != "straight")
+    fail_usage("--walls: \"" + o.walls + "\" is not auto, loft or straight");
+
+  MeshParams params;
+  params.walls = o.walls;
+  params.simplify = o.simplify;
+  params.wall_budget = o.wall_budget;
+  MeshedPattern best = mesh_pattern(d, file, params);
   if (!o.quiet) {
-    if (!best.warning.empty())
-      std::fprintf(stderr, "crackmesh: warning: %s: %s\n", file.c_str(), best.warning.c_str());
-    if (o.wall_budget > 0 && best.lp.wall_triangles > o.wall_budget)
-      std::fprintf(stderr, "crackmesh: warning: %s: %zu wall triangles, over the budget of %zu even at tolerance %g\n",
-                   file.c_str(), best.lp.wall_triangles, o.wall_budget, best.simp.tolerance);
+    if (!best.warning.empty()) std::fprintf(stderr, "crackmesh: warning: %s: %s\n", file.c_str(), best.warning.c_str());
+    if (!best.budget_warning.empty())
+      std::fprintf(stderr, "crackmesh: warning: %s: %s\n", file.c_str(), best.budget_warning.c_str());
   }
   LoftedPattern& lp = best.lp;
   const std::string& walls = best.walls;

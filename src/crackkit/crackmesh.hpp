@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "crackkit/json.hpp"
+#include "crackkit/simplify.hpp"
 #include "crackkit/vec.hpp"
 #include "crackkit/volumize.hpp"
 
@@ -54,6 +55,29 @@ LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straig
 
 inline constexpr double kDefaultSimplify = 1.5;
 inline constexpr size_t kDefaultWallBudget = 1500;
+
+// crackmesh's stage without files: the cells' chains simplified (crackkit/
+// simplify.hpp), every cell lofted, and what is kept when a lofted volume
+// crosses itself or the walls exceed the budget (docs/crackmesh.md).
+struct MeshParams {
+  // auto: loft, and where a lofted volume intersects itself loft through
+  // fewer layers (straight below), else straight walls; loft: always loft;
+  // straight: extrude layer 0.
+  std::string walls = "auto";
+  double simplify = kDefaultSimplify;       // grid units; 0 = none
+  size_t wall_budget = kDefaultWallBudget;  // 0 = none: coarser tolerances (up to 4x) while over it
+};
+struct MeshedPattern {
+  LoftedPattern lp;
+  std::string walls;            // "loft" or "straight"
+  size_t lofted_layers = 1;     // layers the walls loft through
+  std::string reason;           // why fewer than all ("" when all)
+  std::string warning;          // the same for a user (the tool prints it)
+  std::string budget_warning;   // "" or: still over the wall budget at the coarsest tolerance
+  SimplifyStats simp;
+};
+// Throws Error (BadInput naming `file`, Usage for bad parameters).
+MeshedPattern mesh_pattern(const CellsDoc& d, const std::string& file, const MeshParams& params);
 
 struct MeshOptions {
   std::vector<std::string> inputs;  // CELLS.json, or (with library) PATTERN.json files
