@@ -494,6 +494,49 @@ MeshedPattern mesh_pattern(const CellsDoc& d, const std::string& file, const Mes
   return best;
 }
 
+namespace {
+// The impact's (u, v) as the cells carry it: the PSLG's pass-through, else
+// the impact node over the grid, else the centre.
+Json impact_uv_of(const CellsDoc& d) {
+  Json uv = d.info.contains("impact_uv") ? d.info["impact_uv"] : Json(nullptr);
+  if (uv.is_null() && d.has_grid) uv = Json::array({d.impact.x / (d.grid_w - 1), d.impact.y / (d.grid_h - 1)});
+  if (uv.is_null()) uv = Json::array({0.5, 0.5});
+  return uv;
+}
+std::string info_string(const CellsDoc& d, const char* key, const char* dflt) {
+  return d.info.contains(key) && d.info[key].is_string() ? d.info[key].get<std::string>() : dflt;
+}
+}  // namespace
+
+Pattern pattern_of(const MeshedPattern& m, const CellsDoc& d) {
+  const LoftedPattern& lp = m.lp;
+  Pattern p;
+  p.texture = info_string(d, "texture", "unknown");
+  p.texture_sha256 = info_string(d, "texture_sha256", "");
+  p.material = info_string(d, "material", "unknown");
+  p.mode = info_string(d, "mode", "");
+  const Json uv = impact_uv_of(d);
+  p.impact_uv = {uv[0].get<double>(), uv[1].get<double>()};
+  p.depth = d.depth;
+  for (const CellsLayer& L : d.layers) p.layer_depths.push_back(L.depth);
+  if (d.has_grid) p.grid_w = d.grid_w, p.grid_h = d.grid_h;
+  p.wall_triangles = static_cast<long long>(lp.wall_triangles);
+  for (const LoftedPattern::Volume& lv : lp.volumes) {
+    PatternVolume v;
+    v.id = lv.id;
+    v.mesh = volume_mesh(lp.vertices, lp.triangles, lv.first, lv.count);
+    v.volume = lv.volume;
+    v.centroid = lv.centroid;
+    v.neighbours = lv.neighbours;
+    v.first_triangle = static_cast<int>(lv.first);
+    v.triangle_count = static_cast<int>(lv.count);
+    v.outside = lv.outside;
+    p.volumes.push_back(std::move(v));
+  }
+  p.extent = volumes_extent(p.volumes);
+  return p;
+}
+
 void run_crackmesh(const MeshOptions& o) {
   if (o.library) {
     if (o.inputs.empty()) fail_usage("--library needs at least one PATTERN.json");
@@ -551,10 +594,7 @@ void run_crackmesh(const MeshOptions& o) {
   pj["material"] = info("material", "unknown");
   pj["mode"] = info("mode", "");
   pj["crush"] = info("crush", nullptr);
-  Json uv = info("impact_uv", nullptr);
-  if (uv.is_null() && d.has_grid) uv = Json::array({d.impact.x / (d.grid_w - 1), d.impact.y / (d.grid_h - 1)});
-  if (uv.is_null()) uv = Json::array({0.5, 0.5});
-  pj["impact_uv"] = uv;
+  pj["impact_uv"] = impact_uv_of(d);
   pj["impact_node"] = Json::array({d.impact.x, d.impact.y});
   if (d.has_grid) pj["grid"] = Json::array({d.grid_w, d.grid_h});
   pj["scale"] = lp.scale;

@@ -207,34 +207,47 @@ Pattern read_pattern(const std::string& pattern_json) {
       if (!o.is_boolean()) fail_input(file, where + ".outside: expected true or false");
       v.outside = o.get<bool>();
     }
-    // The volume's own vertices, numbered in order of first use.
-    std::unordered_map<uint32_t, uint32_t> local;
-    for (size_t t = static_cast<size_t>(first); t < static_cast<size_t>(first + count); ++t) {
-      std::array<uint32_t, 3> tri{};
-      for (int c = 0; c < 3; ++c) {
-        uint32_t g = obj.tris[t][c];
-        auto ins = local.emplace(g, static_cast<uint32_t>(v.mesh.positions.size()));
-        if (ins.second) v.mesh.positions.push_back(obj.v[g]);
-        tri[c] = ins.first->second;
-      }
-      v.mesh.triangles.push_back(tri);
-    }
-    v.mesh.tri_material.assign(v.mesh.triangles.size(), 0);
-    v.mesh.materials.push_back(Material{});
-    v.mesh.materials.back().name = "volume";
+    v.mesh = volume_mesh(obj.v, obj.tris, static_cast<size_t>(first), static_cast<size_t>(count));
     p.volumes.push_back(std::move(v));
   }
   std::sort(ranges.begin(), ranges.end());
   for (size_t k = 1; k < ranges.size(); ++k)
     if (ranges[k].first < ranges[k - 1].first + ranges[k - 1].second)
       fail_input(file, "volumes: triangle ranges overlap (at triangle " + std::to_string(ranges[k].first) + ")");
-  for (const PatternVolume& v : p.volumes)
+  p.extent = volumes_extent(p.volumes);
+  return p;
+}
+
+Mesh volume_mesh(const std::vector<Vec3>& vertices, const std::vector<std::array<uint32_t, 3>>& triangles, size_t first,
+                 size_t count) {
+  // The volume's own vertices, numbered in order of first use.
+  Mesh m;
+  std::unordered_map<uint32_t, uint32_t> local;
+  for (size_t t = first; t < first + count; ++t) {
+    std::array<uint32_t, 3> tri{};
+    for (int c = 0; c < 3; ++c) {
+      uint32_t g = triangles[t][c];
+      auto ins = local.emplace(g, static_cast<uint32_t>(m.positions.size()));
+      if (ins.second) m.positions.push_back(vertices[g]);
+      tri[c] = ins.first->second;
+    }
+    m.triangles.push_back(tri);
+  }
+  m.tri_material.assign(m.triangles.size(), 0);
+  m.materials.push_back(Material{});
+  m.materials.back().name = "volume";
+  return m;
+}
+
+Bounds volumes_extent(const std::vector<PatternVolume>& volumes) {
+  Bounds e;
+  for (const PatternVolume& v : volumes)
     for (const Vec3& q : v.mesh.positions)
       for (int c = 0; c < 3; ++c) {
-        p.extent.lo[c] = std::min(p.extent.lo[c], q[c]);
-        p.extent.hi[c] = std::max(p.extent.hi[c], q[c]);
+        e.lo[c] = std::min(e.lo[c], q[c]);
+        e.hi[c] = std::max(e.hi[c], q[c]);
       }
-  return p;
+  return e;
 }
 
 Library read_library(const std::string& path) {

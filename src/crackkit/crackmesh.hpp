@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "crackkit/json.hpp"
+#include "crackkit/pattern.hpp"
 #include "crackkit/simplify.hpp"
 #include "crackkit/vec.hpp"
 #include "crackkit/volumize.hpp"
@@ -78,6 +79,10 @@ struct MeshedPattern {
 };
 // Throws Error (BadInput naming `file`, Usage for bad parameters).
 MeshedPattern mesh_pattern(const CellsDoc& d, const std::string& file, const MeshParams& params);
+// The pattern in memory, as read_pattern would read it back from the files
+// crackmesh writes (the same numbers: the OBJ keeps every bit), `path` and
+// `obj` empty.
+Pattern pattern_of(const MeshedPattern& m, const CellsDoc& d);
 
 struct MeshOptions {
   std::vector<std::string> inputs;  // CELLS.json, or (with library) PATTERN.json files

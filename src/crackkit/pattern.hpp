@@ -2,6 +2,8 @@
 // fracture / crackview read (docs/formats.md, docs/format-cells.md).
 // Implemented in src/cells/ (the component that writes them).
 #pragma once
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,14 @@ struct Pattern {
 // Reads PATTERN.json and the OBJ it names; checks format/version and that
 // every volume's triangle range is inside the OBJ. Throws Error(BadInput).
 Pattern read_pattern(const std::string& pattern_json);
+
+// A volume's mesh: triangles [first, first + count) of a shared vertex list,
+// its own vertices numbered in order of first use (as read_pattern builds it
+// from the OBJ, and a pattern made in memory from its lofted walls).
+Mesh volume_mesh(const std::vector<Vec3>& vertices, const std::vector<std::array<uint32_t, 3>>& triangles, size_t first,
+                 size_t count);
+// The box around every volume's vertices (Pattern::extent).
+Bounds volumes_extent(const std::vector<PatternVolume>& volumes);
 
 struct LibraryEntry {
   std::string texture, material;

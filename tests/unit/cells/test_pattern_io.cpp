@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
+#include "crackkit/crackmesh.hpp"
 #include "crackkit/error.hpp"
+#include "crackkit/files.hpp"
+#include "crackkit/json.hpp"
 #include "crackkit/pattern.hpp"
 
 using namespace crackkit;
@@ -141,4 +145,52 @@ TEST(PatternIo, ReadsLibraryWithRelativePaths) {
   put(d / "empty.json", R"({"format": "crackkit.library", "version": 1, "generator": "hand 1", "entries": []})");
   EXPECT_EQ(error_of([&] { read_library((d / "empty.json").string()); }),
             (d / "empty.json").string() + ": entries: empty (a library needs at least one pattern)");
+}
+
+// A pattern made in memory (pattern_of) is the pattern crackmesh's files give
+// back: the same volumes, the same bits, on the golden pipeline's cells.
+TEST(PatternIo, InMemoryPatternIsWhatTheFilesGive) {
+  const std::string dir = ::testing::TempDir() + "pattern_of_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"fig35_0.3_0.6", "plate_0.5_0.5"}) {
+    SCOPED_TRACE(name);
+    const std::string cells = std::string(CRACKKIT_SOURCE_DIR) + "/tests/golden/ref/lib/" + name + ".cells.json";
+    MeshOptions o;
+    o.inputs = {cells};
+    o.output = dir + "/" + name + ".obj";
+    o.quiet = true;
+    run_crackmesh(o);
+    const Pattern read = read_pattern(dir + "/" + name + ".json");
+    const CellsDoc d = cells_from_json(parse_json(read_file(cells), cells), cells);
+    const Pattern mem = pattern_of(mesh_pattern(d, cells, MeshParams{}), d);
+    EXPECT_EQ(mem.texture, read.texture);
+    EXPECT_EQ(mem.material, read.material);
+    EXPECT_EQ(mem.mode, read.mode);
+    EXPECT_EQ(mem.texture_sha256, read.texture_sha256);
+    EXPECT_EQ(mem.impact_uv.x, read.impact_uv.x);
+    EXPECT_EQ(mem.impact_uv.y, read.impact_uv.y);
+    EXPECT_EQ(mem.depth, read.depth);
+    EXPECT_EQ(mem.layer_depths, read.layer_depths);
+    EXPECT_EQ(mem.grid_w, read.grid_w);
+    EXPECT_EQ(mem.wall_triangles, read.wall_triangles);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(mem.extent.lo[c], read.extent.lo[c]);
+      EXPECT_EQ(mem.extent.hi[c], read.extent.hi[c]);
+    }
+    ASSERT_EQ(mem.volumes.size(), read.volumes.size());
+    for (size_t k = 0; k < mem.volumes.size(); ++k) {
+      const PatternVolume &a = mem.volumes[k], &b = read.volumes[k];
+      EXPECT_EQ(a.id, b.id);
+      EXPECT_EQ(a.first_triangle, b.first_triangle);
+      EXPECT_EQ(a.triangle_count, b.triangle_count);
+      EXPECT_EQ(a.neighbours, b.neighbours);
+      EXPECT_EQ(a.outside, b.outside);
+      ASSERT_EQ(a.mesh.positions.size(), b.mesh.positions.size());
+      for (size_t i = 0; i < a.mesh.positions.size(); ++i)
+        for (int c = 0; c < 3; ++c) ASSERT_EQ(a.mesh.positions[i][c], b.mesh.positions[i][c]) << "volume " << a.id;
+      EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+      EXPECT_NEAR(a.volume, b.volume, 1e-12 * std::abs(b.volume));  // PATTERN.json rounds it
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
