@@ -42,3 +42,30 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bad/run_bad.sh)
     endif()
   endforeach()
 endif()
+
+# JSON Schemas (docs/schemas/, tests/schemas/README.md). Every cli case hands
+# the JSON files it leaves to tests/schemas/collect.sh (run_case.sh; the
+# determinism and golden scripts do the same for their pipeline runs), into
+# ${json_collect}; schemas.outputs then validates them all in one process.
+# As the fixture's cleanup it runs after every cli case of the run, and
+# `ctest -R cli.X` runs it too (schemas.reset, the setup, empties the folder).
+set(json_collect ${CMAKE_BINARY_DIR}/json-outputs)
+set(validate_json ${PROJECT_SOURCE_DIR}/scripts/validate-json)
+add_test(NAME schemas.reset COMMAND ${CMAKE_COMMAND} -E rm -rf ${json_collect})
+set_tests_properties(schemas.reset PROPERTIES FIXTURES_SETUP json_outputs)
+add_test(NAME schemas.outputs COMMAND ${validate_json} --allow-empty ${json_collect})
+set_tests_properties(schemas.outputs PROPERTIES FIXTURES_CLEANUP json_outputs)
+foreach(dir ${cli_cases})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/run.sh)
+    get_filename_component(case ${dir} NAME)
+    set_tests_properties(cli.${case} PROPERTIES FIXTURES_REQUIRED json_outputs
+      ENVIRONMENT CRACKKIT_JSON_COLLECT=${json_collect})
+  endif()
+endforeach()
+# The committed crackkit files (bundled data, golden references) against their schemas.
+add_test(NAME schemas.files COMMAND ${validate_json} ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/tests/golden/ref)
+# Broken files are refused with the expected messages; every format the docs
+# or the sources name has a schema, and every schema's format is written by a
+# tool (or bundled) and documented.
+add_test(NAME schemas.negative COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/schemas/check.py negative ${PROJECT_SOURCE_DIR})
+add_test(NAME schemas.coverage COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/schemas/check.py coverage ${PROJECT_SOURCE_DIR})

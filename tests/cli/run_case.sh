@@ -11,6 +11,12 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 cd "$tmp"
 PATH="$bin:$PATH" DATA="$src/data" SRC="$src" LC_ALL=C bash "$case_dir/run.sh" >"$tmp/.stdout" 2>"$tmp/.stderr"
 echo $? >"$tmp/.exit"
+# Every JSON file the case leaves (and was given) goes to the ctest case
+# schemas.outputs, which checks it against docs/schemas/ (tests/schemas/README.md);
+# <case>/schema-skip names the broken or foreign files a case makes on purpose.
+if [ -n "${CRACKKIT_JSON_COLLECT:-}" ]; then
+  bash "$src/tests/schemas/collect.sh" "$tmp" "$CRACKKIT_JSON_COLLECT/cli/$(basename "$case_dir")" "$case_dir/schema-skip"
+fi
 fail=0
 for f in stdout stderr exit; do
   ref="$case_dir/ref/$f"

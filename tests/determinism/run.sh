@@ -111,6 +111,8 @@ else
   [ -n "$side_bad" ] && echo "  and beside no rebuilt target: $side_bad"
   fail=1
 fi
+# The JSON files of one run go to the ctest case schemas.outputs (tests/schemas/README.md).
+[ -n "${CRACKKIT_JSON_COLLECT:-}" ] && bash "$src/tests/schemas/collect.sh" out1 "$CRACKKIT_JSON_COLLECT/determinism"
 hashes out1 >"$work/h1b"
 if cmp -s "$work/h1" "$work/h1b"; then echo "ok: the rebuilt files have the same bytes"; else
   echo "FAIL: rebuilding changed bytes:"; diff "$work/h1" "$work/h1b" | head -n 10; fail=1; fi

@@ -41,6 +41,8 @@ for m in "${MESHES[@]}"; do
     -o "$out/$m.pieces.glb" --manifest "$out/$m.pieces.json"
 done
 rm -f "$out"/*.obj "$out"/*.mtl "$out"/lib/*.png  # inputs, not outputs
+# The JSON files go to the ctest case schemas.outputs (tests/schemas/README.md).
+[ -n "${CRACKKIT_JSON_COLLECT:-}" ] && bash "$src/tests/schemas/collect.sh" "$out" "$CRACKKIT_JSON_COLLECT/golden"
 
 if [ "$refresh" = --refresh ]; then
   rm -rf "$ref"; mkdir -p "$ref"; cp -r "$out/." "$ref/"
