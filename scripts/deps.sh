@@ -9,7 +9,8 @@ pkgs=(cmake ninja-build g++ pkg-config
   libbullet-dev
   libglfw3-dev libgl-dev libglew-dev xvfb xauth mesa-utils libosmesa6-dev
   libcli11-dev libgtest-dev libbenchmark-dev
-  libimgui-dev)
+  libimgui-dev
+  python3-jsonschema)
 # The Khronos glTF Validator (npm "gltf-validator", a library) for the glTF
 # checks in make test (tests/gltf/validate.js), into ./node_modules (git-ignored).
 gltf_validator() {
@@ -27,7 +28,12 @@ gltf_validator() {
 missing=()
 for p in "${pkgs[@]}"; do
   st=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
-  [ "$st" = installed ] || missing+=("$p")
+  [ "$st" = installed ] && continue
+  # python3-jsonschema is scripts/validate-json's validator (the schema tests):
+  # a jsonschema 4.x that the python3 on PATH already imports does as well.
+  if [ "$p" = python3-jsonschema ] && python3 -c 'import sys, jsonschema; from importlib.metadata import version
+sys.exit(int(version("jsonschema").split(".")[0]) != 4)' 2>/dev/null; then continue; fi
+  missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
   gltf_validator
