@@ -169,6 +169,34 @@ def negative(src):
                     print(f"FAIL  {name}: no line starting '{wants[0]}'; got:")
                     for g in got[:8]:
                         print(f"        {g}")
+    # validate-json's speed-ups (references inlined, a quick test of simple array
+    # items) must change nothing: the same errors as the schemas as written
+    # give with jsonschema's own keywords, on every broken and every base file.
+    import importlib.machinery
+    import importlib.util
+    loader = importlib.machinery.SourceFileLoader("validate_json", tool)
+    vj = importlib.util.module_from_spec(importlib.util.spec_from_loader("validate_json", loader))
+    loader.exec_module(vj)
+    fast, plain = vj.Schemas(vj.SCHEMA_DIR), vj.Schemas(vj.SCHEMA_DIR, fast=False)
+    same = 0
+    docs = []
+    for b in bases:
+        with open(os.path.join(src, b), encoding="utf-8") as f:
+            docs.append((b, json.load(f)))
+    for name, base, edit, opts, want in NEGATIVE:
+        with open(os.path.join(src, base), encoding="utf-8") as f:
+            docs.append((name, edit(copy.deepcopy(json.load(f)))))
+    for name, doc in docs:
+        fmt = doc.get("format")
+        if fmt not in fast.by_format:
+            continue
+        a, b = vj.errors_of(fast.validator(fmt), doc), vj.errors_of(plain.validator(fmt), doc)
+        if a == b:
+            same += 1
+        else:
+            fails += 1
+            print(f"FAIL  {name}: validate-json's errors differ from the plain validator's: {a} vs {b}")
+    print(f"ok    validate-json gives the plain validator's errors on {same} files")
     print(f"negative: {'ok' if not fails else str(fails) + ' problem(s)'} ({total} broken files)")
     return 1 if fails else 0
 
