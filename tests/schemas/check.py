@@ -85,6 +85,8 @@ NEGATIVE = [
      "/layers/0: 'vertices' is a required property"),
     ("cells: ring direction", CELLS, lambda d: setp(d, ["cells", 0, "outer", 0, 1], 0), [],
      "/cells/0/outer/0/1: 0 is not one of [1, -1]"),
+    ("cells: an empty outer ring", CELLS, lambda d: setp(d, ["cells", 0, "outer"], []), [],
+     ("/cells/0/outer: [] should be non-empty", "/cells/0/outer: [] is too short")),
     ("pattern: extra field", PATTERN, lambda d: setp(d, ["colour"], "red"), [],
      "/: Additional properties are not allowed ('colour' was unexpected)"),
     ("pattern: impact outside [0,1]^2", PATTERN, lambda d: setp(d, ["impact_uv"], [0.5, 1.5]), [],
