@@ -65,8 +65,9 @@ crackkit_component(grow crackkit_core)
 # cells: enclose, volumize (CGAL arrangements), mesh (CGAL CDT), library.
 crackkit_component(cells crackkit_core CGAL::CGAL)
 # gen: crackgen's pattern generators (3D Voronoi by exact clipping; the
-# planar modes through the cells stages' arrangement and loft).
-crackkit_component(gen crackkit_cells crackkit_core CGAL::CGAL)
+# planar modes through the cells stages' arrangement and loft), and the
+# in-process chain that grows a pattern for one impact (crackkit/grown.hpp).
+crackkit_component(gen crackkit_grow crackkit_cells crackkit_core CGAL::CGAL)
 # fracture: placement, clipping, sealing, pieces.
 crackkit_component(fracture crackkit_cells crackkit_core CGAL::CGAL)
 # view: the viewer's logic that needs no window (camera, picking, Bullet's

@@ -29,7 +29,7 @@ crackkit_tool(crackenclose crackkit_cells)
 crackkit_tool(crackvolumize crackkit_cells)
 crackkit_tool(crackmesh crackkit_cells)
 crackkit_tool(crackgen crackkit_gen)
-crackkit_tool(fracture crackkit_fracture)
+crackkit_tool(fracture crackkit_fracture crackkit_gen crackkit_grow)
 crackkit_tool(crackdiff crackkit_core)
 # crackdata writes the bundled 8/16-bit textures through OpenImageIO itself
 # (not a pipeline stage: its start-up cost is paid once per data refresh).

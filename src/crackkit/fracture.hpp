@@ -312,7 +312,13 @@ std::vector<double> fracture_naive_volumes(const Mesh& target, const Pattern& pa
 // The whole `fracture` tool as one call (tools/fracture/main.cpp is thin).
 struct FractureJob {
   std::string target;                 // mesh file
-  std::string library, pattern;       // exactly one set
+  std::string library, pattern;       // exactly one of these and `grow` set
+  // A strength texture: each impact's pattern is grown for it in process
+  // (`grow_pattern`, the tool's crackkit::PatternGrower, given the impact's
+  // (u, v) and index), `grow_parameters` going into the manifest.
+  std::string grow;
+  std::function<Pattern(Vec2 uv, size_t impact)> grow_pattern;
+  Json grow_parameters;
   std::vector<Vec3> impacts;          // at least one unless ray
   std::optional<std::array<double, 6>> ray;  // origin + direction: the first impact
   std::optional<Vec3> direction;

@@ -28,6 +28,9 @@ class PatternCache {
   // Reads PATTERN.json (throws Error(BadInput) as read_pattern does);
   // `prepare`: also its FracturePattern, once.
   const Item& get(const std::string& path, bool prepare);
+  // A pattern made in memory (one grown for an impact: crackkit/grown.hpp),
+  // kept under `key` as if read from there (a later put with the key replaces it).
+  const Item& put(const std::string& key, Pattern pattern, bool prepare);
 
  private:
   std::vector<std::unique_ptr<Item>> items_;

@@ -1,6 +1,8 @@
 // One impact resolution for the fracture tool and crackview (impact.hpp).
 #include "crackkit/impact.hpp"
 
+#include <algorithm>
+
 #include "crackkit/error.hpp"
 
 namespace crackkit {
@@ -24,6 +26,15 @@ const PatternCache::Item& PatternCache::get(const std::string& path, bool prepar
     }
   }
   return *item;
+}
+
+const PatternCache::Item& PatternCache::put(const std::string& key, Pattern pattern, bool prepare) {
+  items_.erase(std::remove_if(items_.begin(), items_.end(), [&](const auto& i) { return i->path == key; }), items_.end());
+  auto item = std::make_unique<Item>();
+  item->path = key;
+  item->pattern = std::make_unique<Pattern>(std::move(pattern));
+  items_.push_back(std::move(item));
+  return get(key, prepare);
 }
 
 ResolvedImpact resolve_impact(const TargetQueries& q, const SurfaceHit& hit, const Library* library,

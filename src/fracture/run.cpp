@@ -175,7 +175,9 @@ Json pieces_manifest(const FractureResult& r, const Json& parameters) {
 
 void run_fracture(const FractureJob& job, const std::function<void(const std::string&)>& warn) {
   // Usage checks first: nothing is read or written before the command line is sound.
-  if (job.library.empty() == job.pattern.empty()) fail_usage("give exactly one of --library and --pattern");
+  if (!job.library.empty() + !job.pattern.empty() + !job.grow.empty() != 1)
+    fail_usage("give exactly one of --library, --pattern and --grow");
+  if (!job.grow.empty() && !job.grow_pattern) fail_usage("--grow: no pattern grower");
   if (job.impacts.empty() && !job.ray) fail_usage("give at least one --impact X,Y,Z or a --ray");
   std::string ext = extension_lower(job.output);
   if (ext != "glb" && ext != "gltf" && ext != "obj")
@@ -193,6 +195,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
     std::vector<std::string> inputs{job.target};
     if (!job.library.empty()) inputs.push_back(job.library);
     if (!job.pattern.empty()) inputs.push_back(job.pattern);
+    if (!job.grow.empty()) inputs.push_back(job.grow);
     std::vector<std::string> outputs{job.output};
     if (!job.manifest.empty()) outputs.push_back(job.manifest);
     if (!job.debug_png.empty()) outputs.push_back(job.debug_png);
@@ -215,7 +218,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
       std::async(std::launch::async, [target_bytes] { return sha256_hex(target_bytes); });
   Mesh target = read_mesh(job.target, target_bytes);
   Library lib;
-  std::string lib_file = job.library.empty() ? job.pattern : job.library;
+  const std::string lib_file = !job.library.empty() ? job.library : !job.pattern.empty() ? job.pattern : job.grow;
   std::string lib_bytes = read_file(lib_file);
   if (!job.library.empty()) lib = read_library(job.library);
   Bounds ref = bounds(target);
@@ -265,7 +268,13 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
     opt.resolve_self_intersections = opt.resolve_self_intersections && job.repair;
     opt.keep_broken_components = opt.keep_broken_components && job.repair;
     if (!opt.spin_deg) opt.seed = job.options.seed + i;  // each impact its own spin, still seeded
-    const ResolvedImpact impact = resolve_impact(queries, hit, job.library.empty() ? nullptr : &lib, job.pattern,
+    std::string pattern_key = job.pattern;
+    if (job.grow_pattern) {
+      // Grown for this impact: where it lands on the strength texture, with the job's force.
+      pattern_key = "grown for impact " + std::to_string(i);
+      patterns.put(pattern_key, job.grow_pattern(surface_uv(queries, hit), i), false);
+    }
+    const ResolvedImpact impact = resolve_impact(queries, hit, job.library.empty() ? nullptr : &lib, pattern_key,
                                                  patterns, false, job.direction, opt, &ref);
     const Vec2 uv = impact.uv;
     const std::string& pattern_path = impact.pattern->path;
@@ -307,14 +316,20 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
              {"direction", vec(pl.direction)},
              {"uv", Json::array({uv.x, uv.y})},
              {"entry", entry},
-             {"pattern", relative_to(pattern_path, job.manifest.empty() ? job.output : job.manifest)},
-             {"pattern_sha256", sha256_hex(read_file(pattern_path))},
+             {"pattern", job.grow_pattern ? Json(nullptr)
+                                          : Json(relative_to(pattern_path, job.manifest.empty() ? job.output : job.manifest))},
+             {"pattern_sha256", job.grow_pattern ? Json(nullptr) : Json(sha256_hex(read_file(pattern_path)))},
              {"spin_deg", pl.spin_deg},
              {"scale_xy", pl.scale_xy},
              {"scale_z", pl.scale_z},
              {"axis_x", vec(pl.axis_x)},
              {"axis_y", vec(pl.axis_y)},
              {"pieces_after", result.pieces.size()}};
+    if (job.grow_pattern) {
+      imp["grown"] = job.grow_parameters;
+      imp["grown"]["volumes"] = pat.volumes.size();
+      imp["grown"]["mode"] = pat.mode;
+    }
     impacts.push_back(imp);
   }
 
@@ -330,7 +345,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
               {"direction", job.direction ? vec(*job.direction) : Json(nullptr)}};
   Json manifest = pieces_manifest(result, params);
   manifest["inputs"] = Json{{"target", Json{{"file", relative_to(job.target, holder)}, {"sha256", target_sha256.get()}}},
-                            {job.library.empty() ? "pattern" : "library",
+                            {!job.library.empty() ? "library" : !job.pattern.empty() ? "pattern" : "grow",
                              Json{{"file", relative_to(lib_file, holder)}, {"sha256", sha256_hex(lib_bytes)}}}};
   manifest["impacts"] = impacts;
   manifest["output"] = relative_to(job.output, holder);

@@ -1,8 +1,12 @@
 // fracture: breaks a mesh into sealed pieces at an impact point with a crack
 // pattern from the library (docs/fracture.md). All logic: src/fracture/.
+#include <memory>
+#include <optional>
+
 #include "crackkit/cli.hpp"
 #include "crackkit/error.hpp"
 #include "crackkit/fracture.hpp"
+#include "crackkit/grown.hpp"
 
 int main(int argc, char** argv) {
   crackkit::Tool tool("fracture",
@@ -17,7 +21,18 @@ int main(int argc, char** argv) {
   app.add_option("TARGET", job.target, "Mesh to break: OBJ, OFF, PLY, STL, glTF or GLB (repaired first: --no-repair)")->required();
   auto* lib = app.add_option("--library", job.library, "crackkit.library JSON: the pattern is chosen per impact");
   auto* pat = app.add_option("--pattern", job.pattern, "crackkit.pattern JSON: use this pattern");
+  auto* grow = app.add_option("--grow", job.grow,
+                              "Strength texture: grow each impact's pattern in process, for the point it hits, the "
+                              "--force and the --material (default glass), instead of a library's");
   lib->excludes(pat);
+  grow->excludes(lib)->excludes(pat);
+  crackkit::GrowPatternOptions grow_opt;
+  app.add_option("--grow-grid", grow_opt.grid, "--grow: nodes per side of the growth grid (the library's: 257)")
+      ->check(CLI::Range(crackkit::kMinGridSide, 1025))
+      ->capture_default_str();
+  app.add_option("--grow-layers", grow_opt.layers, "--grow: layers through the depth (the library's: 4)")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
   app.add_option("--impact", impacts, "Impact X,Y,Z, snapped to the nearest surface point (repeatable: applied in turn)");
   app.add_option("--ray", ray, "OX,OY,OZ,DX,DY,DZ: the impact is the ray's first hit (applied before the --impacts)");
   app.add_option("--direction", direction, "DX,DY,DZ impact direction (default: the inward surface normal at the hit)");
@@ -26,7 +41,7 @@ int main(int argc, char** argv) {
                             "depth and piece speed ~ F")
                  ->check(CLI::Range(1e-3, 1e3));
   app.add_option("--texture", o.texture, "Library texture to use (default: the target material's texture, else any)");
-  app.add_option("--material", o.material, "Library material to use (default: any)");
+  app.add_option("--material", o.material, "Library material to use (default: any); with --grow the crack material (default glass)");
   app.add_option("--spin", spin, "Pattern spin about the direction, degrees, -360 to 360 (default: drawn from --seed)");
   app.add_option("--seed", o.seed, "Seed of the spin (and nothing else)")->capture_default_str();
   app.add_option("--density", o.density, "Mass per unit volume (mass = density x volume)")
@@ -74,6 +89,20 @@ int main(int argc, char** argv) {
     if (!direction.empty()) {
       auto v = crackkit::parse_number_list(direction, 3, "--direction");
       job.direction = crackkit::Vec3{v[0], v[1], v[2]};
+    }
+    if (!job.grow.empty()) {
+      // Read once the command line is known sound (run_fracture checks it first).
+      grow_opt.material = o.material.empty() ? "glass" : o.material;
+      grow_opt.force = force;
+      auto grower = std::make_shared<std::optional<crackkit::PatternGrower>>();
+      job.grow_pattern = [grower, grow_opt, seed = o.seed, path = job.grow](crackkit::Vec2 uv, size_t impact) {
+        if (!*grower) grower->emplace(path);
+        crackkit::GrowPatternOptions g = grow_opt;
+        g.seed = seed + impact;
+        return (*grower)->grow(uv, g);
+      };
+      job.grow_parameters = {{"grid", grow_opt.grid}, {"layers", grow_opt.layers}, {"material", grow_opt.material},
+                             {"force", force}};
     }
     job.command_line = tool.command_line();
     crackkit::run_fracture(job, [&](const std::string& w) { tool.warn(w); });
