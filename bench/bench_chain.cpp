@@ -17,6 +17,7 @@
 #include "crackkit/enclose.hpp"
 #include "crackkit/error.hpp"
 #include "crackkit/grow.hpp"
+#include "crackkit/grown.hpp"
 #include "crackkit/layer.hpp"
 #include "crackkit/volumize.hpp"
 
@@ -25,37 +26,6 @@ using namespace crackkit;
 namespace {
 
 const char* kTexture = "fig35";
-
-// cracklayer's result as crackenclose reads it from LAYERS.json.
-LayersInput to_input(const LayerResult& r, const GrowDoc& doc, double depth) {
-  LayersInput in;
-  in.w = doc.w;
-  in.h = doc.h;
-  in.impact = {doc.impact.i, doc.impact.j};
-  in.depth = depth;
-  in.material = doc.material.name;
-  in.texture_name = kTexture;
-  for (const Layer& L : r.layers) {
-    EncloseLayer el;
-    el.index = L.index;
-    el.depth = L.depth;
-    el.mip = L.mip;
-    for (const Crack& c : L.cracks) {
-      EncloseCrack ec;
-      ec.id = c.id;
-      ec.branch = c.branch;
-      ec.parent = c.parent;
-      for (const GridPt& p : c.path) ec.path.push_back({p.i, p.j});
-      ec.end = end_name(c.end);
-      ec.junction_crack = c.junction_crack;
-      ec.junction_node = c.junction_node;
-      el.cracks.push_back(std::move(ec));
-    }
-    in.layers.push_back(std::move(el));
-  }
-  if (!in.layers.empty() && in.layers.back().depth > in.depth) in.depth = in.layers.back().depth;
-  return in;
-}
 
 void BM_Chain(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
@@ -98,7 +68,7 @@ void BM_Chain(benchmark::State& st) {
     LayerResult lr = build_layers(doc, grids, mips, params);
     auto t2 = clock::now();
     double c2 = cpu_ms();
-    LayersInput in = to_input(lr, doc, params.depth);
+    LayersInput in = layers_input(lr, doc, params.depth, kTexture);
     Pslg p;
     try {
       p = enclose(in, EncloseMode::Clockwise, "bench");
