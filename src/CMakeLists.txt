@@ -73,7 +73,7 @@ crackkit_component(fracture crackkit_cells crackkit_core CGAL::CGAL)
 # view: the viewer's logic that needs no window (camera, picking, Bullet's
 # rigid bodies),
 # so it can be unit-tested; the GLFW/OpenGL program is tools/crackview.
-crackkit_component(view crackkit_fracture crackkit_cells crackkit_core PkgConfig::BULLET)
+crackkit_component(view crackkit_gen crackkit_grow crackkit_fracture crackkit_cells crackkit_core PkgConfig::BULLET)
 
 # libcrackkit: what a game or an engine links to break meshes at run time
 # (docs/api.md): load a pattern library, resolve an impact, fracture a mesh

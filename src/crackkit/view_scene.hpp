@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "crackkit/fracture.hpp"
+#include "crackkit/grown.hpp"
 #include "crackkit/impact.hpp"
 #include "crackkit/mesh.hpp"
 #include "crackkit/pattern.hpp"
@@ -122,7 +123,9 @@ class CrackSession {
   // library problems.
   struct Preview {
     SurfaceHit hit;
-    size_t entry = 0;
+    size_t entry = 0;         // the library entry (a library's preview)
+    std::string material;     // the pattern's crack material
+    std::string source;       // "texture/material" of the entry, or "grown on texture/material"
     const Pattern* pattern = nullptr;
     const FracturePattern* prepared = nullptr;  // null when fracture refuses the pattern (crack throws why)
     std::exception_ptr refused;                 // why
@@ -139,10 +142,15 @@ class CrackSession {
     std::vector<SceneLine> cut_lines;
   };
   Preview preview(const Library& lib, const SurfaceHit& hit, const FractureOptions& opt);
+  // The same with a pattern grown for this hit (crackkit/grown.hpp) instead
+  // of a library's: at the hit's (u, v) on the grower's texture.
+  Preview preview(const PatternGrower& grower, const SurfaceHit& hit, const GrowPatternOptions& grow,
+                  const FractureOptions& opt);
   FractureResult crack(const Preview& p, const FractureOptions& opt) const;
   const RepairReport& repairs() const { return repairs_; }
 
  private:
+  Preview finish_preview(const ResolvedImpact& impact, const FractureOptions& opt);
   Mesh mesh_;
   RepairReport repairs_;
   std::unique_ptr<TargetQueries> queries_;  // on mesh_

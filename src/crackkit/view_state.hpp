@@ -30,8 +30,11 @@ struct ViewSettings {
 
 class ViewState {
  public:
-  // `library` (may be null: no Crack) must outlive the state.
-  ViewState(ViewSettings settings, const Library* library);
+  // `library` and `grower` (either may be null; both: no Crack) must outlive
+  // the state. With a grower each impact's pattern is grown for it (at the
+  // hit's (u, v), the force and the material of place_impact's options),
+  // else it is the library's entry.
+  ViewState(ViewSettings settings, const Library* library, const PatternGrower* grower = nullptr);
   ~ViewState();
   ViewState(const ViewState&) = delete;
   ViewState& operator=(const ViewState&) = delete;
@@ -45,11 +48,14 @@ class ViewState {
   CrackSession* session();
   bool has_session() const { return session_ != nullptr; }
 
-  // Places the impact: the pattern there and the fracture it makes (the
-  // preview), then its pieces and bodies on another thread. With no library
-  // the impact is kept with no pattern. Throws Error (the preview is then
-  // gone) for what fracture refuses.
+  // Places the impact: the pattern there (grown, or the library's) and the
+  // fracture it makes (the preview), then its pieces and bodies on another
+  // thread. With neither library nor grower the impact is kept with no
+  // pattern. Throws Error (the preview is then gone) for what fracture refuses.
   const CrackSession::Preview& place_impact(const SurfaceHit& hit, const FractureOptions& fo);
+  // How the grower grows (grid, layers, material; the force and the seed
+  // are place_impact's).
+  void set_grow_options(const GrowPatternOptions& grow) { grow_ = grow; }
   const std::optional<CrackSession::Preview>& preview() const { return preview_; }
   double preview_ms() const { return preview_ms_; }  // the last place_impact, wall clock
 
@@ -90,6 +96,8 @@ class ViewState {
   struct Ready;
   ViewSettings settings_;
   const Library* library_;
+  const PatternGrower* grower_;
+  GrowPatternOptions grow_;
   const SceneObject* obj_ = nullptr;
   std::unique_ptr<CrackSession> session_;
   std::optional<CrackSession::Preview> preview_;

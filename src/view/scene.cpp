@@ -379,10 +379,28 @@ SurfaceHit CrackSession::snap(Vec3 p) const {
 }
 
 CrackSession::Preview CrackSession::preview(const Library& lib, const SurfaceHit& hit, const FractureOptions& opt) {
-  Preview pv;
   const ResolvedImpact impact = resolve_impact(*queries_, hit, &lib, "", patterns_, true, std::nullopt, opt);
-  pv.hit = hit;
+  Preview pv = finish_preview(impact, opt);
   pv.entry = *impact.entry;
+  pv.material = lib.entries[pv.entry].material;
+  pv.source = lib.entries[pv.entry].texture + "/" + pv.material;
+  return pv;
+}
+
+CrackSession::Preview CrackSession::preview(const PatternGrower& grower, const SurfaceHit& hit,
+                                            const GrowPatternOptions& grow, const FractureOptions& opt) {
+  // The pattern grown for this hit replaces the last one grown (one key).
+  patterns_.put("grown", grower.grow(surface_uv(*queries_, hit), grow), true);
+  const ResolvedImpact impact = resolve_impact(*queries_, hit, nullptr, "grown", patterns_, true, std::nullopt, opt);
+  Preview pv = finish_preview(impact, opt);
+  pv.material = grow.material;
+  pv.source = "grown on " + grower.texture_name() + "/" + grow.material;
+  return pv;
+}
+
+CrackSession::Preview CrackSession::finish_preview(const ResolvedImpact& impact, const FractureOptions& opt) {
+  Preview pv;
+  pv.hit = impact.hit;
   pv.pattern = impact.pattern->pattern.get();
   pv.prepared = impact.pattern->prepared.get();
   pv.refused = impact.pattern->refused;

@@ -98,11 +98,13 @@ std::vector<ConvexPart> convex_parts(const Mesh& m, Vec3 centre, const Quat& pri
   std::vector<std::vector<double>> best;
   const size_t max_parts = 32;
   // Good enough: the parts exceed the solid by under 20%, or by a mean gap
-  // (the excess volume over half the surface: a shell's footprint) under 2%
-  // of the solid's length: a curved shard then rests within 2% of where it
-  // would on its own surface.
+  // (the excess volume over half the surface: a shell's footprint) under
+  // 0.5% of the solid's length: a curved shard then rests within 0.5% of
+  // where it would on its own surface. (At 1% and more, the lens-shaped
+  // hulls of a plate's shards rock on the ground and on each other and never
+  // sleep: measured on patterns grown on the plate's texture.)
   auto good = [&](double parts_volume, double ratio) {
-    return parts_volume <= ratio * volume || parts_volume - volume <= 0.02 * longest * 0.5 * area;
+    return parts_volume <= ratio * volume || parts_volume - volume <= 0.005 * longest * 0.5 * area;
   };
   for (int s : {1, 2, 3, 4, 6, 8, 12}) {
     const double cell = longest / s;

@@ -20,7 +20,8 @@ struct ViewState::Ready {
   Simulation sim;  // its bodies, Bullet's world built
 };
 
-ViewState::ViewState(ViewSettings settings, const Library* library) : settings_(settings), library_(library) {}
+ViewState::ViewState(ViewSettings settings, const Library* library, const PatternGrower* grower)
+    : settings_(settings), library_(library), grower_(grower) {}
 
 ViewState::~ViewState() = default;  // (the preview's job is waited for)
 
@@ -49,17 +50,24 @@ const CrackSession::Preview& ViewState::place_impact(const SurfaceHit& hit, cons
   preview_.reset();
   CrackSession* s = session();
   if (!s) throw Error(Exit::BadInput, obj_ ? obj_->path : "", "an impact needs a target mesh to hit");
-  if (!library_) {
+  if (!library_ && !grower_) {
     preview_ = CrackSession::Preview{};
     preview_->hit = hit;
     return *preview_;
   }
   const double t0 = now_ms();
-  preview_ = s->preview(*library_, hit, fo);
+  if (grower_) {
+    GrowPatternOptions g = grow_;
+    g.force = fo.force;
+    g.seed = fo.seed;
+    preview_ = s->preview(*grower_, hit, g, fo);
+  } else {
+    preview_ = s->preview(*library_, hit, fo);
+  }
   preview_ms_ = now_ms() - t0;
   if (preview_->result) {
     auto result = preview_->result;
-    const SimSetup setup = sim_setup(preview_->hit.point, library_->entries[preview_->entry].material);
+    const SimSetup setup = sim_setup(preview_->hit.point, preview_->material);
     const std::string name = obj_->name + " (cracked)";
     ready_ = std::async(std::launch::async, [result, setup, name] {
       auto r = std::make_unique<Ready>();
@@ -72,14 +80,14 @@ const CrackSession::Preview& ViewState::place_impact(const SurfaceHit& hit, cons
   return *preview_;
 }
 
-bool ViewState::can_crack() const { return obj_ && !pieces_ && preview_ && preview_->pattern && library_; }
+bool ViewState::can_crack() const { return obj_ && !pieces_ && preview_ && preview_->pattern; }
 
 ViewState::Cracked ViewState::crack(const FractureOptions& fo) {
   if (!can_crack()) throw Error(Exit::BadInput, obj_ ? obj_->path : "", "place the impact on a target first");
   Cracked out;
   // The preview fractured already, with these options (a force change
   // places the impact again): Crack shows that result.
-  const SimSetup setup = sim_setup(preview_->hit.point, library_->entries[preview_->entry].material);
+  const SimSetup setup = sim_setup(preview_->hit.point, preview_->material);
   if (preview_->result && ready_.valid()) {
     std::unique_ptr<Ready> ready = ready_.get();
     out.warnings = preview_->result->warnings;

@@ -14,6 +14,12 @@ int main(int argc, char** argv) {
                  "Files to open: target mesh (obj/off/ply/stl/gltf/glb), PATTERN.json, pieces (glb/gltf/obj "
                  "or PIECES.json), grow/layers/pslg/cells JSON. None: a generated slab");
   app.add_option("--library", o.library, "Crack library (library.json) used by Crack and the pattern preview");
+  app.add_option("--grow", o.grow,
+                 "Strength texture: grow each impact's pattern for it in process (the point, the force, the "
+                 "--material: default glass) instead of a library's");
+  app.add_option("--grow-grid", o.grow_grid, "--grow: nodes per side of the growth grid")
+      ->check(CLI::Range(3, 1025))
+      ->capture_default_str();
   app.add_option("--texture", o.texture,
                  "Library entries of this texture (default: the target material's texture, else any), as fracture");
   app.add_option("--material", o.material, "Library entries of this material (default: any), as fracture");
@@ -29,7 +35,7 @@ int main(int argc, char** argv) {
   app.add_option("--force", o.force, "Impact force (fracture: 1 = sized to the target)")
       ->check(CLI::Range(0.01, 100.0))
       ->capture_default_str();
-  app.add_flag("--crack", o.crack, "Fracture at --impact before the first frame (needs --library)");
+  app.add_flag("--crack", o.crack, "Fracture at --impact before the first frame (needs --library or --grow)");
   app.add_option("--time", o.time, "Advance the simulation by T seconds (fixed 1/240 s steps) before rendering")
       ->check(CLI::Range(0.0, 600.0))
       ->capture_default_str();

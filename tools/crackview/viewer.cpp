@@ -75,6 +75,14 @@ void Viewer::load_files() {
       report(library_error_, true);
     }
   }
+  if (!opt_.grow.empty()) {
+    try {
+      grower_.emplace(opt_.grow);
+    } catch (const Error& err) {
+      if (headless_) throw;
+      report(err.message(), true);
+    }
+  }
   if (opt_.files.empty()) slab_ = std::make_unique<SceneObject>(demo_slab(opt_.slab));
 }
 
@@ -222,8 +230,9 @@ void Viewer::set_impact(const SurfaceHit& hit) {
                               {hit.point, hit.point + n * (3 * s), yellow}});
   try {
     const CrackSession::Preview& p = state_->place_impact(hit, fracture_options());
-    if (!library_) {
-      report(opt_.library.empty() ? "impact placed; Crack needs --library LIBRARY.json" : library_error_,
+    if (!library_ && !grower_) {
+      report(opt_.library.empty() ? "impact placed; Crack needs --library LIBRARY.json or --grow TEXTURE"
+                                  : library_error_,
              !opt_.library.empty());
       return;
     }
@@ -231,8 +240,7 @@ void Viewer::set_impact(const SurfaceHit& hit) {
     gpu_preview_ = upload_mesh_coloured(p.cut, p.cut_of);
     gpu_preview_lines_ = upload_lines(p.cut_lines);
     report("impact at (" + std::to_string(p.hit.point.x) + ", " + std::to_string(p.hit.point.y) + ", " +
-               std::to_string(p.hit.point.z) + "): pattern " + library_->entries[p.entry].texture + "/" +
-               library_->entries[p.entry].material,
+               std::to_string(p.hit.point.z) + "): pattern " + p.source,
            false);
   } catch (const Error& e) {
     if (headless_) throw;
@@ -246,7 +254,9 @@ void Viewer::refresh_preview() {
 
 void Viewer::do_crack() {
   if (!state_->can_crack()) {
-    report(library_ ? "click the object to place the impact first" : "Crack needs --library LIBRARY.json", true);
+    report(library_ || grower_ ? "click the object to place the impact first"
+                               : "Crack needs --library LIBRARY.json or --grow TEXTURE",
+           true);
     return;
   }
   double t0 = now_s();

@@ -13,6 +13,8 @@ namespace crackview {
 struct Options {
   std::vector<std::string> files;
   std::string library;
+  std::string grow;    // strength texture: each impact's pattern grown for it (not with library)
+  int grow_grid = 129;
   std::string texture, material;  // library entries to pick from ("" texture: the target's own, else any)
   std::string size = "1280x720";
   std::string screenshot;

@@ -25,7 +25,8 @@ void Viewer::run() {
   headless_ = !opt_.screenshot.empty();
   parse_size();
   if (opt_.crack && opt_.impact.empty() && opt_.click.empty()) fail_usage("--crack needs --impact X,Y,Z or --click PX,PY");
-  if (opt_.crack && opt_.library.empty()) fail_usage("--crack needs --library LIBRARY.json");
+  if (opt_.crack && opt_.library.empty() && opt_.grow.empty()) fail_usage("--crack needs --library LIBRARY.json or --grow TEXTURE");
+  if (!opt_.library.empty() && !opt_.grow.empty()) fail_usage("give one of --library and --grow");
   if (!opt_.files.empty() && opt_.object >= int(opt_.files.size()))
     fail_usage("--object " + std::to_string(opt_.object) + ": only " + std::to_string(opt_.files.size()) + " file(s)");
   std::vector<double> cam, imp, click;
@@ -47,7 +48,12 @@ void Viewer::run() {
     if (!opt_.screenshot.empty()) check_not_same_file(opt_.screenshot, opt_.save_scene);
   }
   load_files();
-  state_ = std::make_unique<ViewState>(ViewSettings{opt_.drop, opt_.anchor_rest}, library_ ? &*library_ : nullptr);
+  state_ = std::make_unique<ViewState>(ViewSettings{opt_.drop, opt_.anchor_rest}, library_ ? &*library_ : nullptr,
+                                       grower_ ? &*grower_ : nullptr);
+  GrowPatternOptions grow;
+  grow.grid = opt_.grow_grid;
+  grow.material = opt_.material.empty() ? "glass" : opt_.material;
+  state_->set_grow_options(grow);
   state_->set_speed(opt_.speed);
   open_window();
   wireframe_ = opt_.wireframe;

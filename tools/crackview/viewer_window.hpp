@@ -104,6 +104,7 @@ class Viewer {
   GpuMesh gpu_lines_;
 
   std::optional<Library> library_;
+  std::optional<PatternGrower> grower_;  // --grow: each impact's pattern grown for it
   std::string library_error_;
   std::unique_ptr<ViewState> state_;  // made once the library is read
   GpuMesh gpu_preview_, gpu_preview_lines_, gpu_marker_;

@@ -336,9 +336,7 @@ TEST(ViewSim, ShapeByHowGoodTheHullIs) {
   const BodyInit r = body_from_mesh(ring);
   EXPECT_EQ(r.shape, BodyShape::Compound);
   EXPECT_GT(r.parts.size(), 2u);
-  // The hole stays open (the plain hull is 2.8x the ring): the parts fill
-  // the inner corners by a mean gap under 2% of the ring's width.
-  EXPECT_LE(r.hull_volume, 1.5 * r.volume);
+  EXPECT_LE(r.hull_volume, 1.2 * r.volume);  // the hole stays open (the plain hull is 2.8x the ring)
   EXPECT_GE(r.hull_volume, 0.85 * r.volume);  // and the parts, shrunk by the margin, nearly cover the ring
   BodyInit cube = body_from_mesh(box({0, 0, 0}, {1, 1, 1}));
   EXPECT_EQ(cube.shape, BodyShape::Hull);

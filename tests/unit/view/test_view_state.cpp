@@ -176,3 +176,25 @@ TEST(ViewState, NoLibraryNoCrack) {
   st.show(nullptr);
   EXPECT_EQ(st.session(), nullptr);
 }
+
+// With a grower instead of a library, each impact's pattern is grown for it:
+// a harder hit grows more volumes, and Crack breaks the plate with it.
+TEST(ViewState, GrownPatternsFollowTheForce) {
+  Plate p;
+  const PatternGrower grower(std::string(CRACKKIT_SOURCE_DIR) + "/data/textures/plate.png");
+  ViewState st({0.25, false}, nullptr, &grower);
+  st.show(&p.target);
+  FractureOptions soft, hard;
+  soft.force = 0.5;
+  hard.force = 4;
+  const size_t soft_volumes = st.place_impact(p.hit(st), soft).pattern->volumes.size();
+  const CrackSession::Preview& pv = st.place_impact(p.hit(st), hard);
+  ASSERT_NE(pv.pattern, nullptr);
+  EXPECT_EQ(pv.source, "grown on plate/glass");
+  EXPECT_EQ(pv.material, "glass");
+  EXPECT_GT(pv.pattern->volumes.size(), soft_volumes);
+  ASSERT_TRUE(st.can_crack());
+  const ViewState::Cracked c = st.crack(hard);
+  EXPECT_GT(c.pieces, 3u);
+  for (const ScenePart& part : st.pieces()->parts) EXPECT_FALSE(part.mesh.triangles.empty());
+}
