@@ -12,7 +12,9 @@
 #     (issue 11): fracture <= 8 ms, crack to first frame <= 33 ms (the
 #     fracture is made with the impact's preview, Crack shows it);
 #  3. the plate's static frame with the pattern preview over without it
-#     (issue 15: <= 1.3x), and the physics' share of slab1M's animated frame.
+#     (<= 1.3x), and the physics' share of slab1M's animated frame;
+#  4. the plate's click with --grow: the pattern grown for the impact, then
+#     its fracture (a figure, no target).
 # Figures go to stdout and $OUTDIR/crackview.txt (bench/run.sh tees them),
 # with one "target ...: measured X, limit Y: PASS/MISS" line per target; a miss
 # is reported, not an exit status.
@@ -83,6 +85,12 @@ on=$(sed -n 's/^static_frame_ms mean [0-9.]* median \([0-9.]*\) .*/\1/p' "$work/
 off=$(sed -n 's/^static_frame_ms mean [0-9.]* median \([0-9.]*\) .*/\1/p' "$work/plate_nopreview.txt" | head -1)
 preview_ratio=$(awk -v a="$on" -v b="$off" 'BEGIN { if (a != "" && b > 0) printf "%.3f", a / b }')
 echo "plate static frame median with the preview ${on:--} ms, without ${off:--} ms"
+# The same click with the pattern grown for it (--grow, the plate's texture):
+# the growth is part of the preview.
+run_bench plate_grow "$plate" --grow "$src/data/textures/plate.png" --impact 0.2,0.1,0.1 --crack --hide-pattern \
+  --samples 0 >/dev/null || plate_ok=1
+grow_pv=$(sed -n 's/^impact_to_preview_ms \([0-9.]*\) .*(fracture \([0-9.]*\):.*/\1 (fracture \2)/p' "$work/plate_grow.txt" | head -1)
+echo "plate --grow impact_to_preview_ms ${grow_pv:--} (growing the pattern for the click, then its fracture)"
 echo
 target "crackview plate: fracture in process (crackview's Crack)" "$frac" 8 " ms"
 target "crackview plate: crack to first frame under Xvfb/llvmpipe" "$c2f" 33 " ms"
