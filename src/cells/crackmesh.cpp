@@ -233,12 +233,7 @@ std::string pattern_obj_bytes(const LoftedPattern& p, const std::vector<std::str
   std::string s;
   s.reserve(p.vertices.size() * 48 + p.triangles.size() * 24);
   for (const std::string& h : header) s += "# " + h + "\n";
-  char buf[64];
-  auto num = [&](double x) {
-    if (x == 0) x = 0;  // no "-0"
-    auto r = std::to_chars(buf, buf + sizeof buf, x);
-    s.append(buf, r.ptr);
-  };
+  auto num = [&](double x) { s += shortest_number(x); };
   for (const Vec3& v : p.vertices) {
     s += "v ";
     num(v.x);

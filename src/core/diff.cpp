@@ -27,12 +27,6 @@ bool numbers_close(double a, double b, double tol) {
 
 namespace detail {
 
-std::string fmt_num(double v) {
-  if (v == 0) v = 0;
-  char buf[40];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::string short_num(double v) {
   char buf[32];
@@ -60,7 +54,7 @@ const char* type_name(const Json& v) {
 }
 
 std::string short_value(const Json& v) {
-  std::string s = v.is_number_float() ? fmt_num(v.get<double>()) : v.dump();
+  std::string s = v.is_number_float() ? shortest_number(v.get<double>()) : v.dump();
   if (s.size() > 60) s = s.substr(0, 57) + "...";
   return s;
 }
@@ -94,7 +88,7 @@ void DiffWalker::number(const std::string& path, double a, double b) {
     r_.max_b = b;
     r_.max_path = path.empty() ? "(document)" : path;
   }
-  if (!numbers_close(a, b, opt_.tol)) note(path, fmt_num(a) + " vs " + fmt_num(b));
+  if (!numbers_close(a, b, opt_.tol)) note(path, shortest_number(a) + " vs " + shortest_number(b));
 }
 
 void DiffWalker::merge(const DiffReport& o) {
@@ -386,14 +380,14 @@ std::string DiffReport::text(double tol) const {
   o << a << " " << b << ": ";
   if (differences) {
     o << "differ (" << kind << ", " << differences << (differences == 1 ? " difference" : " differences")
-      << ", tolerance " << detail::fmt_num(tol) << ")\n";
+      << ", tolerance " << shortest_number(tol) << ")\n";
     for (const auto& c : counts) o << "  " << c << "\n";
     o << "  first difference: ";
     if (!first_entity.empty()) o << first_entity << ": ";
     o << first_path << ": " << first << "\n";
     if (!max_path.empty() && max_abs > 0)
       o << "  largest numeric difference: " << detail::short_num(max_abs) << " at " << max_path << " ("
-        << detail::fmt_num(max_a) << " vs " << detail::fmt_num(max_b) << ")\n";
+        << shortest_number(max_a) << " vs " << shortest_number(max_b) << ")\n";
     for (const auto& d : details) o << "  " << d << "\n";
   } else {
     o << "same (" << kind << "), but files it names differ\n";

@@ -8,8 +8,7 @@
 
 namespace crackkit::detail {
 
-// Shortest round-trip text of a double; short_num: 6 significant digits (for differences).
-std::string fmt_num(double v);
+// 6 significant digits (for differences; shortest_number, json.hpp, for the values).
 std::string short_num(double v);
 
 class DiffWalker {

@@ -14,9 +14,8 @@ namespace crackkit {
 
 namespace {
 
-using detail::fmt_num;
 
-std::string vec(Vec3 v) { return "(" + fmt_num(v.x) + ", " + fmt_num(v.y) + ", " + fmt_num(v.z) + ")"; }
+std::string vec(Vec3 v) { return "(" + shortest_number(v.x) + ", " + shortest_number(v.y) + ", " + shortest_number(v.z) + ")"; }
 
 std::string part_label(const NamedMesh& p, size_t i) {
   return p.name.empty() ? "part #" + std::to_string(i) : "part " + p.name;
@@ -113,7 +112,7 @@ std::vector<SoupTri> soup(const Mesh& m) {
     if (mi >= 0 && static_cast<size_t>(mi) < m.materials.size()) {
       const Material& mat = m.materials[static_cast<size_t>(mi)];
       s.material = mat.name + "\n" + mat.base_color_texture;
-      for (double x : mat.base_color) s.material += "\n" + fmt_num(x);
+      for (double x : mat.base_color) s.material += "\n" + shortest_number(x);
     }
     out.push_back(std::move(s));
   }
@@ -152,7 +151,7 @@ void compare_part(detail::DiffWalker& w, const NamedMesh& pa, const NamedMesh& p
 }
 
 std::string measure_line(const char* what, double a, double b) {
-  std::string s = std::string(what) + ": " + fmt_num(a) + " vs " + fmt_num(b);
+  std::string s = std::string(what) + ": " + shortest_number(a) + " vs " + shortest_number(b);
   double d = b - a;
   if (d != 0) {
     s += " (difference " + detail::short_num(d);

@@ -19,7 +19,7 @@ void dump_number(const Json& j, std::string& out) {
   double d = j.get<double>();
   if (!std::isfinite(d)) throw Error(Exit::BadInput, "", "refusing to write a non-finite number to JSON");
   char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, d);
+  auto r = std::to_chars(buf, buf + sizeof buf, d);  // (-0 stays: JSON keeps what it was given)
   std::string s(buf, r.ptr);
   // Keep doubles recognisable as doubles when read back ("1" -> "1.0").
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
@@ -214,6 +214,13 @@ Json read_json_file(const std::string& path, std::string_view format, int max_ve
   Json j = parse_json(read_file(path), name);
   check_header(j, format, max_version, name);
   return j;
+}
+
+std::string shortest_number(double v) {
+  if (v == 0) v = 0;  // no "-0"
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace crackkit

@@ -44,4 +44,8 @@ Json read_json_file(const std::string& path, std::string_view format, int max_ve
 // sha256 of bytes, lower-case hex.
 std::string sha256_hex(std::string_view bytes);
 
+// A double in the shortest form that reads back to the same bits
+// (std::to_chars), -0 written as 0: numbers in text outputs (OBJ, reports).
+std::string shortest_number(double v);
+
 }  // namespace crackkit
