@@ -20,6 +20,7 @@
 #include "crackkit/crackmesh.hpp"
 #include "crackkit/error.hpp"
 #include "crackkit/files.hpp"
+#include "crackkit/geometry.hpp"
 #include "crackkit/image.hpp"
 #include "crackkit/pattern.hpp"
 #include "crackkit/simplify.hpp"
@@ -297,10 +298,8 @@ Json library_json(const std::string& library_path, const std::vector<std::string
 void draw_pattern_png(const LoftedPattern& p, const std::string& path, double explode) {
   // Each volume pushed out from the pattern's centre (in x, y), then viewed
   // from above at a slant: rotate about z by 30 degrees, tilt 55 degrees.
-  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (const Vec3& v : p.vertices)
-    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], v[c]), hi[c] = std::max(hi[c], v[c]);
-  const Vec3 mid = (lo + hi) * 0.5;
+  const Bounds box = bounds_of(p.vertices);
+  const Vec3 mid = (box.lo + box.hi) * 0.5;
   const double ca = std::cos(M_PI / 6), sa = std::sin(M_PI / 6), ct = std::cos(55 * M_PI / 180), stt = std::sin(55 * M_PI / 180);
   auto view = [&](Vec3 q) {
     Vec3 r{ca * q.x - sa * q.y, sa * q.x + ca * q.y, q.z};
@@ -380,10 +379,8 @@ void write_pattern(const LoftedPattern& lp, Json pj, const std::vector<std::stri
   const std::string obj = pattern_obj_bytes(lp, header);
   pj["obj"] = pattern_relative(json_path, obj_path);
   pj["obj_sha256"] = sha256_hex(obj);
-  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (const Vec3& v : lp.vertices)
-    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], v[c]), hi[c] = std::max(hi[c], v[c]);
-  pj["extent"] = {{"min", Json::array({lo.x, lo.y, lo.z})}, {"max", Json::array({hi.x, hi.y, hi.z})}};
+  const Bounds box = bounds_of(lp.vertices);
+  pj["extent"] = {{"min", Json::array({box.lo.x, box.lo.y, box.lo.z})}, {"max", Json::array({box.hi.x, box.hi.y, box.hi.z})}};
   Json vols = Json::array();
   double total = 0;
   for (const auto& v : lp.volumes) {

@@ -242,11 +242,7 @@ Mesh volume_mesh(const std::vector<Vec3>& vertices, const std::vector<std::array
 Bounds volumes_extent(const std::vector<PatternVolume>& volumes) {
   Bounds e;
   for (const PatternVolume& v : volumes)
-    for (const Vec3& q : v.mesh.positions)
-      for (int c = 0; c < 3; ++c) {
-        e.lo[c] = std::min(e.lo[c], q[c]);
-        e.hi[c] = std::max(e.hi[c], q[c]);
-      }
+    for (const Vec3& q : v.mesh.positions) e.add(q);
   return e;
 }
 

@@ -8,8 +8,7 @@ namespace crackkit {
 
 Bounds bounds_of(const std::vector<Vec3>& pts) {
   Bounds b;
-  for (const Vec3& p : pts)
-    for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
+  for (const Vec3& p : pts) b.add(p);
   return b;
 }
 

@@ -3,6 +3,7 @@
 // triangle primitives of the default scene, node transforms applied).
 // Writers: OBJ (+ .mtl) and glTF/GLB.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -140,6 +141,9 @@ double surface_area(const Mesh& m);
 struct Bounds {
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   bool empty() const { return lo.x > hi.x; }
+  void add(Vec3 p) {
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  }
 };
 Bounds bounds(const Mesh& m);
 

@@ -30,15 +30,9 @@ const char* kind_name(SceneKind k) {
 
 Bounds SceneObject::bounds() const {
   Bounds b;
-  auto add = [&](Vec3 p) {
-    for (int k = 0; k < 3; ++k) {
-      b.lo[k] = std::min(b.lo[k], p[k]);
-      b.hi[k] = std::max(b.hi[k], p[k]);
-    }
-  };
   for (const auto& part : parts)
-    for (const Vec3& p : part.mesh.positions) add(p);
-  for (const auto& l : lines) add(l.a), add(l.b);
+    for (const Vec3& p : part.mesh.positions) b.add(p);
+  for (const auto& l : lines) b.add(l.a), b.add(l.b);
   return b;
 }
 

@@ -1,6 +1,8 @@
 // Rigid pieces through Bullet (view_sim.hpp).
 #include "crackkit/view_sim.hpp"
 
+#include "crackkit/geometry.hpp"
+
 #include <btBulletCollisionCommon.h>
 #include <btBulletDynamicsCommon.h>
 #include <LinearMath/btConvexHullComputer.h>
@@ -86,11 +88,9 @@ struct ConvexPart {
 std::vector<ConvexPart> convex_parts(const Mesh& m, Vec3 centre, const Quat& principal, double volume, double margin) {
   const Quat to_body = conjugate(principal);
   std::vector<Vec3> p(m.positions.size());
-  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (size_t i = 0; i < p.size(); ++i) {
-    p[i] = rotate(to_body, m.positions[i] - centre);
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[i][k]), hi[k] = std::max(hi[k], p[i][k]);
-  }
+  for (size_t i = 0; i < p.size(); ++i) p[i] = rotate(to_body, m.positions[i] - centre);
+  const Bounds box = bounds_of(p);
+  const Vec3 lo = box.lo, hi = box.hi;
   double area = 0;
   for (const auto& t : m.triangles) area += 0.5 * length(cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]));
   const Vec3 ext = hi - lo;
@@ -427,9 +427,8 @@ BodyInit body_from_mesh(const Mesh& m, double density) {
   BodyInit b;
   if (m.positions.empty()) return b;
   const MassProperties mp = mass_properties(m);
-  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (const Vec3& p : m.positions)
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  const Bounds box = bounds_of(m.positions);
+  const Vec3 lo = box.lo, hi = box.hi;
   const double diag = length(hi - lo);
   double area = 0;
   Vec3 surface_centre;
