@@ -361,10 +361,11 @@ Contour outer_contour(const Graph& g, const std::string& file, const std::string
   for (size_t f = 0; f < m.faces.size(); ++f)
     if (m.faces[f].unbounded) unb = static_cast<int>(f);
   const auto& inner = m.faces[unb].inner;
-  if (inner.empty()) fail_input(file, where + ": no cracks to enclose (clockwise needs cracks; --mode rect makes the whole grid one cell)");
+  if (inner.empty())
+    throw CannotEnclose(file, where + ": no cracks to enclose (clockwise needs cracks; --mode rect makes the whole grid one cell)");
   if (inner.size() > 1)
-    fail_input(file, where + ": the cracks form " + std::to_string(inner.size()) +
-                         " separate groups; clockwise joins one connected pattern (try --mode rect or extend)");
+    throw CannotEnclose(file, where + ": the cracks form " + std::to_string(inner.size()) +
+                                  " separate groups; clockwise joins one connected pattern (try --mode rect or extend)");
   Contour c;
   int h = inner[0];
   do {
@@ -866,8 +867,8 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
           } else if (route(k, {k}, paths[k])) {
             any_routed = true;
           } else {
-            fail_input(file, where_of(k) + ": cannot route the join from tip " + pt_text(pa) + " to tip " +
-                                 pt_text(pb) + " around the cracks (try --mode rect or extend)");
+            throw CannotEnclose(file, where_of(k) + ": cannot route the join from tip " + pt_text(pa) + " to tip " +
+                                          pt_text(pb) + " around the cracks (try --mode rect or extend)");
           }
         }
         ++(any_routed ? st.joins_routed : st.joins_straight);

@@ -212,6 +212,38 @@ void draw_pslg_png(const Pslg& p, const std::string& path, const std::string& te
   cv.save_png(path);
 }
 
+// Never fail on a valid pattern by default: when clockwise cannot enclose
+// (a join boxed in by cracks and other joins, the cracks in separate groups;
+// never bad input such as crossing cracks, which every mode refuses),
+// the fallback mode (extend unless told otherwise) is used with a warning;
+// should that fail too, rect, which encloses any planar set of cracks.
+Pslg enclose_with_fallback(const LayersInput& in, EncloseMode mode, const std::string& fallback,
+                           const std::string& file, EncloseStats* stats, EncloseMode* used, std::string* reason,
+                           bool warn) {
+  std::vector<EncloseMode> order;
+  if (mode == EncloseMode::Clockwise && fallback != "none" && !fallback.empty()) {
+    order.push_back(parse_enclose_mode(fallback));
+    if (order.back() != EncloseMode::Rect) order.push_back(EncloseMode::Rect);
+  }
+  if (reason) reason->clear();
+  for (size_t attempt = 0;; ++attempt) {
+    try {
+      if (stats) *stats = EncloseStats{};
+      Pslg p = enclose(in, mode, file, stats);
+      if (used) *used = mode;
+      return p;
+    } catch (const CannotEnclose& e) {
+      if (attempt >= order.size()) throw;
+      EncloseMode fb = order[attempt];
+      if (warn)
+        std::fprintf(stderr, "crackenclose: warning: %s; enclosing with --mode %s instead\n", e.message().c_str(),
+                     enclose_mode_name(fb));
+      if (reason && reason->empty()) *reason = e.what();
+      mode = fb;
+    }
+  }
+}
+
 void run_crackenclose(const EncloseOptions& o) {
   EncloseMode mode = parse_enclose_mode(o.mode);
   check_not_same_file(o.input, o.output);
@@ -254,19 +286,7 @@ void run_crackenclose(const EncloseOptions& o) {
   EncloseStats st;
   Pslg p;
   std::string fell_back;
-  try {
-    p = enclose(in, mode, file, &st);
-  } catch (const Error& e) {
-    if (mode != EncloseMode::Clockwise || o.fallback.empty() || e.code() != Exit::BadInput) throw;
-    EncloseMode fb = parse_enclose_mode(o.fallback);
-    if (!o.quiet)
-      std::fprintf(stderr, "crackenclose: warning: %s; enclosing with --mode %s instead\n", e.message().c_str(),
-                   enclose_mode_name(fb));
-    fell_back = e.what();
-    mode = fb;
-    st = EncloseStats{};
-    p = enclose(in, mode, file, &st);
-  }
+  p = enclose_with_fallback(in, mode, o.fallback, file, &st, &mode, &fell_back, !o.quiet);
   // The texture as seen from the output (paths in outputs are relative to the file that holds them).
   std::string tex_from_input;
   if (!in.texture_path.empty() && o.input != "-") {
@@ -284,7 +304,7 @@ void run_crackenclose(const EncloseOptions& o) {
   else if (o.input != "-")
     src = fs::path(o.input).filename().string();
   extra["source"] = {{"layers", src}, {"sha256", sha256_hex(bytes)}};
-  extra["parameters"] = {{"mode", o.mode}, {"fallback", o.fallback.empty() ? Json(nullptr) : Json(o.fallback)}};
+  extra["parameters"] = {{"mode", o.mode}, {"fallback", o.fallback.empty() || o.fallback == "none" ? Json(nullptr) : Json(o.fallback)}};
   if (!fell_back.empty()) extra["fallback_reason"] = fell_back;
   Json sj;
   sj["tips"] = st.tips;

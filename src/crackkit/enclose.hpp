@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "crackkit/error.hpp"
 #include "crackkit/json.hpp"
 #include "crackkit/pslg.hpp"
 #include "crackkit/vec.hpp"
@@ -53,6 +54,14 @@ struct LayersInput {
 LayersInput read_layers_input(const std::string& path);
 LayersInput layers_input_from_json(const Json& j, const std::string& file);
 
+// What clockwise throws when it cannot enclose a valid set of cracks (none at
+// all, cracks in separate groups, a join boxed in by cracks and other joins):
+// the cases crackenclose's fallback takes over (exit 1 with --fallback none).
+// Bad input (crossing cracks, layers of different topology) stays an Error.
+struct CannotEnclose : Error {
+  CannotEnclose(const std::string& file, const std::string& what) : Error(Exit::BadInput, file, what) {}
+};
+
 enum class EncloseMode { Clockwise, Rect, Extend };
 EncloseMode parse_enclose_mode(const std::string& s);  // Error(Usage) otherwise
 const char* enclose_mode_name(EncloseMode m);
@@ -73,13 +82,23 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
 
 struct EncloseOptions {
   std::string input, output, mode = "clockwise", debug_png;
-  // When clockwise cannot join every pair of tips (a join boxed in by the
-  // cracks and the other joins), use this mode instead ("" = fail), with a
-  // warning; the PSLG records both.
-  std::string fallback;
+  // When clockwise cannot enclose (a join boxed in by the cracks and the
+  // other joins), use this mode instead, with a warning, and rect should that
+  // fail too ("none" = fail); the PSLG records the fallback, its reason and
+  // the mode used.
+  std::string fallback = "extend";
   bool quiet = false;
 };
 void run_crackenclose(const EncloseOptions& o);
+
+// crackenclose's enclosing with its fallbacks: `mode`; when that is clockwise
+// and cannot enclose (CannotEnclose), `fallback` (rect or extend), then rect ("none" or "": no
+// fallback). `used` gets the mode that enclosed, `reason` the first failure
+// ("" when none); `warn` prints each fallback on stderr. Throws what the last
+// mode tried throws.
+Pslg enclose_with_fallback(const LayersInput& in, EncloseMode mode, const std::string& fallback,
+                           const std::string& file, EncloseStats* stats = nullptr, EncloseMode* used = nullptr,
+                           std::string* reason = nullptr, bool warn = false);
 
 // --debug-png: each layer's PSLG, edges coloured by kind (crack, join, border,
 // extension, disc), tips marked; over the texture when it can be read.

@@ -17,9 +17,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"clockwise", "rect", "extend"}))
       ->capture_default_str();
   app.add_option("--fallback", o.fallback,
-                 "With clockwise: the mode to use, with a warning, when a join cannot be routed (rect or extend; "
-                 "default: fail)")
-      ->check(CLI::IsMember({"rect", "extend"}));
+                 "With clockwise: the mode to use, with a warning, when clockwise cannot enclose (rect or "
+                 "extend; rect again if extend fails too; none = fail)")
+      ->check(CLI::IsMember({"none", "rect", "extend"}))
+      ->capture_default_str();
   app.add_option("--debug-png", o.debug_png, "Also draw every layer's graph (over the texture) into this PNG");
   return tool.run(argc, argv, [&] {
     o.quiet = tool.quiet();

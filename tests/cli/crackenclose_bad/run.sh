@@ -24,13 +24,23 @@ try no_layers no_layers.json
 try infinite inf.json
 try not_8_connected jump.json
 try outside_grid outside.json
-try no_cracks empty.json
+try no_cracks empty.json --fallback none
 try crossing crossing.json --mode rect
-try separate_groups apart.json
+try separate_groups apart.json --fallback none
 try bad_mode empty.json --mode spiral
 try fallback_only_rect_extend empty.json --fallback clockwise
 crackenclose empty.json -o out.json --mode rect 2>err && echo "no cracks, rect: exit 0, $(grep -c '"kind": "border"' out.json) border chains"
 rm -f out.json
 crackenclose empty.json -o no/such/dir/out.json --mode rect 2>err; echo "unwritable: exit $? $(head -n1 err)"
 crackenclose empty.json -o empty.json --mode rect 2>err; echo "same file: exit $? $(head -n1 err)"
+# By default clockwise falls back by itself (extend, then rect): a warning on
+# stderr, exit 0, and PSLG.json says why and which mode enclosed.
+for f in empty apart; do
+  crackenclose $f.json -o out.json 2>err; rc=$?
+  echo "$f, default fallback: exit $rc: $(head -n1 err)"
+  python3 -c "
+import json; d = json.load(open('out.json'))
+print('  mode used', d['pattern']['mode'], 'fallback', d['parameters']['fallback'], 'reason recorded', 'fallback_reason' in d)"
+  rm -f out.json
+done
 echo done
