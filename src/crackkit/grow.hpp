@@ -52,7 +52,23 @@ struct CrackMaterial {
   int branch_depth = 4;            // most generations of branches below a root
   double grain_angle = 0.0;        // degrees, direction of the grain (0 = along +i, 90 = along +j)
   double grain_anisotropy = 0.0;   // extra cost across the grain: x (1 + a sin^2)
+  // The impact model (docs/crackgrow.md, "Force"): how force and material set
+  // the pattern. Optional in a material file; these defaults are what a file
+  // without them gets.
+  double brittleness = 0.5;   // radial cracks = kRadialsAtUnitForce * brittleness * sqrt(force)
+  double branch_force = 0.0;  // branch rates x force^branch_force (faster cracks branch more)
+  double ring_first = 0.0;    // grid widths: radius of the innermost concentric crack (0 = none)
+  double ring_ratio = 1.6;    // each ring's radius is this times the previous one's (> 1) ...
+  double ring_reach = 0.0;    // ... up to ring_reach * sqrt(force) grid widths
+  double ring_steer = 1.2;    // how hard a concentric crack holds to its circle against the texture
 };
+
+// Radial cracks of a material of brittleness 1 at force 1 (Vandenberghe,
+// Vermorel, Villermaux 2013: the count grows as the square root of the impact
+// speed and with brittleness; crackkit's --force stands for that speed).
+constexpr double kRadialsAtUnitForce = 6.0;
+// Most roots one node can send out (its 8 neighbours); more need a crushed disc.
+constexpr int kMaxPointRoots = 8;
 
 // The materials bundled in data/materials/*.json, compiled in so the tools work
 // wherever they are installed (a unit test keeps the two identical).
@@ -83,6 +99,7 @@ struct Crack {
   int junction_crack = -1;   // with End::Collision: the crack met ...
   int junction_node = -1;    // ... and the index of the meeting node in its path
   double force = 0;          // force the crack set out with
+  bool ring = false;         // a concentric crack (a branch of the radial it left)
   GridPt start() const { return path.front(); }
 };
 
@@ -95,16 +112,38 @@ struct Crush {
 struct GrowSetup {
   GridPt impact;         // impact node
   double radius = 0;     // crushed disc radius, grid units (0 = point impact)
-  double force = 1.0;    // force each root sets out with
-  int roots = 4;
+  double force = 1.0;    // impact force: each root sets out with it; the model sets counts by it
+  int roots = 0;         // 0 = from the impact model (force, brittleness); else an explicit override
   uint64_t seed = 1;
 };
+
+// What the impact model made of force, material and setup (GROW.json "model").
+struct ImpactPlan {
+  bool from_force = true;     // radial count from the model (false: --roots)
+  double radials_wanted = 0;  // the model's (unrounded) radial count
+  int radials = 0;            // roots actually grown
+  bool crush_auto = false;    // a crushed disc was made to seat more than 8 roots
+  double crush_radius = 0;    // grid units (0 = point impact)
+  double branch_scale = 1;    // factor on the material's branch rates
+  std::vector<double> rings;  // radii of the concentric cracks, grid widths
+  std::string limit;          // "" or why fewer radials than wanted were grown
+};
+
+// The impact model alone (src/grow/impact_model.cpp): counts and radii from
+// force and material, the crushed disc a large count needs, fitted to the grid.
+// Seeded: the radial count is rounded up or down at random in proportion, so
+// its mean follows the law exactly.
+ImpactPlan plan_impact(const CrackMaterial& m, const GrowSetup& s, int w, int h);
+// Start nodes of `n` roots on the rim of a crushed disc of radius R around c0,
+// turned by `rotation`; "" on success, else why they do not fit.
+std::string rim_starts(GridPt c0, double R, int n, double rotation, std::vector<GridPt>& starts);
 
 struct GrowResult {
   int w = 0, h = 0;
   GridPt impact;
   Crush crush;
   double rotation = 0;  // radians: the seeded turn of the roots' star
+  ImpactPlan plan;
   std::vector<Crack> cracks;
   long steps = 0;
 };
@@ -139,7 +178,7 @@ struct GrowOptions {
   double impact_radius = 0;  // fraction of the grid's width
   double force = 1.0;
   std::string material = "glass";
-  int roots = 4;
+  int roots = 0;  // 0 = from the impact model
   uint64_t seed = 1;
   std::string channel = "auto";
   bool invert = false;

@@ -46,6 +46,9 @@ struct Live {
   double run = 0;           // grid widths this crack has run
   int heading = 0;
   int depth = 0;
+  bool ring = false;   // a concentric crack: its general direction follows its circle
+  double ring_r = 0;   // that circle's radius, grid units
+  double sense = 1;    // +1: round towards growing angle, -1: the other way
 };
 
 }  // namespace
@@ -106,7 +109,10 @@ GrowResult Grower::grow(const StrengthGrid& g, const CrackMaterial& m, const Gro
   r.impact = setup.impact;
   const double unit = 1.0 / (W - 1);  // grid widths per straight step
   Pcg32 rng(setup.seed, 0x6372616b67726f77ULL);  // "crakgrow" stream
-  const int nroots = setup.roots;
+  // The impact model (impact_model.cpp): radial count, crushed disc, rings.
+  r.plan = plan_impact(m, setup, W, H);
+  int nroots = r.plan.radials;
+  double R = r.plan.crush_radius;
   r.rotation = rng.uniform() * 2 * M_PI / nroots;
 
   // Per-direction cost factor of the grain (wood): 1 + a sin^2(step - grain).
@@ -125,6 +131,8 @@ GrowResult Grower::grow(const StrengthGrid& g, const CrackMaterial& m, const Gro
   const float* S = g.s.data();
   auto resist = [&](int node) { return m.floor + (1.0 - m.floor) * (1.0 - S[node]); };
   auto boundary = [&](int i, int j) { return i == 0 || j == 0 || i == W - 1 || j == H - 1; };
+  const double branch_rate = m.branch_rate * r.plan.branch_scale;
+  const double branch_tie_rate = m.branch_tie_rate * r.plan.branch_scale;
 
   std::vector<Crack>& cracks = r.cracks;
   std::vector<Live> live_state;
@@ -134,47 +142,44 @@ GrowResult Grower::grow(const StrengthGrid& g, const CrackMaterial& m, const Gro
   const GridPt c0 = setup.impact;
   if (c0.i < 1 || c0.j < 1 || c0.i > W - 2 || c0.j > H - 2) fail_usage("impact node must lie inside the grid");
   std::vector<GridPt> starts;
-  if (setup.radius > 0) {
-    const double R = setup.radius;
+  if (R > 0) {
+    if (r.plan.crush_auto) {
+      // The model's disc: grow it a node at a time until the turned star's
+      // rim nodes are all distinct (plan_impact sized it; rounding of the rim
+      // nodes can still want one more), giving up radials only at the border.
+      while (!rim_starts(c0, R, nroots, r.rotation, starts).empty()) {
+        if (c0.i - R - 4 >= 0 && c0.j - R - 4 >= 0 && c0.i + R + 4 <= W - 1 && c0.j + R + 4 <= H - 1) {
+          R += 1;
+        } else {
+          --nroots;
+          r.plan.limit = "the crushed disc more radial cracks need does not fit inside the grid here";
+        }
+      }
+      r.plan.radials = nroots;
+      r.plan.crush_radius = R;
+    } else {
+      if (c0.i - R - 3 < 0 || c0.j - R - 3 < 0 || c0.i + R + 3 > W - 1 || c0.j + R + 3 > H - 1)
+        fail_usage("--impact-radius: the crushed disc (radius " + std::to_string(R) + " nodes around node [" +
+                   std::to_string(c0.i) + "," + std::to_string(c0.j) + "]) must end 3 nodes inside the grid");
+      std::string why = rim_starts(c0, R, nroots, r.rotation, starts);
+      // The model's count on a given disc gives way to what its rim seats.
+      while (!why.empty() && r.plan.from_force && nroots > 1) {
+        why = rim_starts(c0, R, --nroots, r.rotation, starts);
+        r.plan.limit = "the rim of the crushed disc holds at most " + std::to_string(nroots) + " roots";
+      }
+      if (!why.empty()) fail_usage("--roots " + std::to_string(nroots) + ": " + why);
+      r.plan.radials = nroots;
+    }
     r.crush = {true, static_cast<double>(c0.i), static_cast<double>(c0.j), R};
-    if (c0.i - R - 3 < 0 || c0.j - R - 3 < 0 || c0.i + R + 3 > W - 1 || c0.j + R + 3 > H - 1)
-      fail_usage("--impact-radius: the crushed disc (radius " + std::to_string(R) + " nodes around node [" +
-                 std::to_string(c0.i) + "," + std::to_string(c0.j) + "]) must end 3 nodes inside the grid");
-    int most = std::max(1, static_cast<int>(std::floor(2 * M_PI * (R + 1) / 2.5)));
-    if (nroots > most)
-      fail_usage("--roots " + std::to_string(nroots) + ": the rim of this crushed disc holds at most " +
-                 std::to_string(most) + " roots");
     // Nodes closer than R + 0.5 are crushed: no crack enters them, so no crack
     // edge comes within R of the centre and the disc can become its own cell.
     int rr = static_cast<int>(std::ceil(R + 1));
     for (int j = std::max(0, c0.j - rr); j <= std::min(H - 1, c0.j + rr); ++j)
       for (int i = std::max(0, c0.i - rr); i <= std::min(W - 1, c0.i + rr); ++i)
         if (std::hypot(i - c0.i, j - c0.j) < R + 0.5) blocked_[static_cast<size_t>(j) * W + i] = 1;
-    for (int k = 0; k < nroots; ++k) {
-      double a = r.rotation + 2 * M_PI * k / nroots;
-      double ix = c0.i + (R + 1) * std::cos(a), iy = c0.j + (R + 1) * std::sin(a);
-      // The rim node: nearest to the ideal point among nodes R+0.5..R+1.5 out.
-      GridPt best{-1, -1};
-      double bd = 1e300;
-      for (int dj = -1; dj <= 1; ++dj)
-        for (int di = -1; di <= 1; ++di) {
-          int i = static_cast<int>(std::lround(ix)) + di, j = static_cast<int>(std::lround(iy)) + dj;
-          double rad = std::hypot(i - c0.i, j - c0.j);
-          if (rad < R + 0.5 || rad > R + 1.5) continue;
-          double dd = std::hypot(i - ix, j - iy);
-          if (dd < bd) {
-            bd = dd;
-            best = {i, j};
-          }
-        }
-      for (const GridPt& s : starts)
-        if (best.i < 0 || (std::abs(s.i - best.i) <= 1 && std::abs(s.j - best.j) <= 1))
-          fail_usage("--roots " + std::to_string(nroots) + ": the rim of this crushed disc holds at most " +
-                     std::to_string(std::max(1, k)) + " roots");
-      starts.push_back(best);
-    }
   } else {
-    if (nroots > 8) fail_usage("--roots " + std::to_string(nroots) + ": a point impact has at most 8 roots (give --impact-radius for more)");
+    if (nroots > kMaxPointRoots)
+      fail_usage("--roots " + std::to_string(nroots) + ": a point impact has at most 8 roots (give --impact-radius for more)");
     starts.assign(nroots, c0);
   }
   for (int k = 0; k < nroots; ++k) {
@@ -266,7 +271,7 @@ GrowResult Grower::grow(const StrengthGrid& g, const CrackMaterial& m, const Gro
     cand.collide = collide;
     // Near the impact the stress is radial: a root holds its direction
     // (steer x launch_steer) for its first `launch` grid widths.
-    double steer = m.steer;
+    double steer = st.ring ? m.ring_steer : m.steer;
     if (!cracks[c].branch && st.run < m.launch) steer *= m.launch_steer;
     cand.score = here + near + far + m.lookahead * ahead + steer * (1.0 - cosang) + m.meander * rng.uniform();
     return cand;
@@ -308,81 +313,142 @@ GrowResult Grower::grow(const StrengthGrid& g, const CrackMaterial& m, const Gro
     return true;
   };
 
-  std::vector<int> live, next;
-  for (int k = 0; k < nroots; ++k) live.push_back(k);
-  bool first_round = true;
-  while (!live.empty()) {
-    next.clear();
-    for (int c : live) {
-      GridPt p = cracks[c].path.back();
-      Live st = live_state[c];
-      Candidate cand[3];
-      for (int k = 0; k < 3; ++k) cand[k] = evaluate(c, p.i, p.j, wrap8(st.heading + (k == 0 ? 0 : (k == 1 ? -1 : 1))), st);
-      if (first_round && cand[0].dir >= 0 && !cand[0].collide) cand[0].score = -1e300;  // roots leave along their direction
-      std::sort(cand, cand + 3, [](const Candidate& a, const Candidate& b) {
-        return a.score < b.score || (a.score == b.score && a.dir < b.dir);
-      });
-      if (cand[0].dir < 0) {  // nowhere to go
-        cracks[c].end = End::Exhausted;
-        continue;
-      }
-      const Candidate best = cand[0];
-      // Branching (report §5.2.4): in weak areas or where the runner-up is about
-      // as weak as the choice; the branch takes the second-best look-ahead
-      // direction, the next-best when that one is taken.
-      bool spawn = false;
-      if (st.depth < m.branch_depth && st.force >= m.branch_min_force &&
-          st.since_branch >= m.branch_spacing && static_cast<int>(cracks.size()) < kMaxCracks) {
-        double stepw = LEN[best.dir] * unit;
-        double prob = 0;
-        if (S[p.j * W + p.i] >= m.branch_weak) prob += m.branch_rate * stepw;
-        if (cand[1].dir >= 0 && cand[1].score - best.score < m.branch_tie) prob += m.branch_tie_rate * stepw;
-        if (prob > 0 && rng.uniform() < prob) spawn = true;
-      }
-      bool alive = advance(c, best);
-      if (alive) next.push_back(c);
-      if (spawn) {
-        for (int k = 1; k < 3; ++k) {
-          const Candidate& b = cand[k];
-          if (b.dir < 0 || b.collide || b.node == best.node || owner_[b.node] >= 0) continue;
-          // Not into another crack's stress shadow: a branch born beside a
-          // third crack would only close a sliver of a cell a step later.
-          bool shadowed = false;
-          int bi = b.node % W, bj = b.node / W;
-          if (!boundary(bi, bj))
-            for (int k = 0; k < 8 && !shadowed; ++k) {
-              int o = owner_[b.node + DY[k] * W + DX[k]];
-              shadowed = o >= 0 && o != c;
+  // Concentric cracks (glass, ceramic): once the radials and their branches
+  // have run, each ring radius starts one crack per sector between two
+  // consecutive radials, on the first radial that reaches it, running round
+  // the impact until it meets the next radial (or anything else). In a plate
+  // the circumferential cracks open after the radial ones, from the bending
+  // of the wedges between them; they end on the radials they span.
+  auto ring_direction = [&](Live& st, GridPt p) {
+    double dx = p.i - c0.i, dy = p.j - c0.j, rho = std::hypot(dx, dy);
+    if (rho <= 0) return;
+    double ex = dx / rho, ey = dy / rho;
+    double pull = std::clamp(0.35 * (st.ring_r - rho), -1.0, 1.0);  // back onto the circle
+    double gx = -st.sense * ey + pull * ex, gy = st.sense * ex + pull * ey, gl = std::hypot(gx, gy);
+    st.gx = gx / gl;
+    st.gy = gy / gl;
+  };
+  auto seed_rings = [&](std::vector<int>& out) {
+    const int n = nroots;
+    for (double rw : r.plan.rings) {
+      const double rg = rw * (W - 1);
+      if (rg < R + 2) continue;
+      for (int k = 0; k < n; ++k) {
+        if (static_cast<int>(cracks.size()) >= kMaxCracks) return;
+        // Prefer the radial the sector starts on; else the one it ends on, going back.
+        for (int side = 0; side < 2; ++side) {
+          const int a = side == 0 ? k : (k + 1) % n;
+          const std::vector<GridPt>& path = cracks[a].path;
+          int at = -1;
+          for (size_t q = 1; q + 1 < path.size(); ++q)
+            if (std::hypot(path[q].i - c0.i, path[q].j - c0.j) >= rg) {
+              at = static_cast<int>(q);
+              break;
             }
-          if (shadowed) continue;
-          Live& ps = live_state[c];
-          Live bs;
-          double side = (DX[best.dir] * DY[b.dir] - DY[best.dir] * DX[b.dir]) >= 0 ? 1.0 : -1.0;
-          double a = side * m.branch_angle * M_PI / 180.0;
-          bs.gx = ps.gx * std::cos(a) - ps.gy * std::sin(a);
-          bs.gy = ps.gx * std::sin(a) + ps.gy * std::cos(a);
-          bs.heading = b.dir;
-          bs.force = ps.force * m.branch_share;
-          ps.force -= bs.force;
-          ps.since_branch = 0;
-          bs.depth = ps.depth + 1;
-          Crack nb;
-          nb.id = static_cast<int>(cracks.size());
-          nb.branch = true;
-          nb.parent = c;
-          nb.force = bs.force;
-          nb.path.reserve(64);
-          nb.path.push_back(p);
-          const int id = nb.id;
-          cracks.push_back(std::move(nb));
-          live_state.push_back(bs);
-          if (advance(id, b)) next.push_back(id);
+          if (at < 0 || boundary(path[at].i, path[at].j)) continue;
+          Live st;
+          st.ring = true;
+          st.ring_r = rg;
+          st.sense = side == 0 ? 1.0 : -1.0;
+          ring_direction(st, path[at]);
+          st.heading = nearest_dir(st.gx, st.gy);
+          st.force = setup.force;
+          st.depth = m.branch_depth;  // rings do not branch
+          Crack rc;
+          rc.id = static_cast<int>(cracks.size());
+          rc.branch = true;
+          rc.ring = true;
+          rc.parent = a;
+          rc.force = setup.force;
+          rc.path.push_back(path[at]);
+          cracks.push_back(std::move(rc));
+          live_state.push_back(st);
+          out.push_back(cracks.back().id);
           break;
         }
       }
     }
-    first_round = false;
-    live.swap(next);
+  };
+
+  std::vector<int> live, next;
+  for (int k = 0; k < nroots; ++k) live.push_back(k);
+  bool first_round = true;
+  for (int phase = 0; phase < 2; ++phase) {
+    if (phase == 1) seed_rings(live);
+    while (!live.empty()) {
+      next.clear();
+      for (int c : live) {
+        GridPt p = cracks[c].path.back();
+        if (live_state[c].ring) ring_direction(live_state[c], p);
+        Live st = live_state[c];
+        Candidate cand[3];
+        for (int k = 0; k < 3; ++k) cand[k] = evaluate(c, p.i, p.j, wrap8(st.heading + (k == 0 ? 0 : (k == 1 ? -1 : 1))), st);
+        if (first_round && cand[0].dir >= 0 && !cand[0].collide) cand[0].score = -1e300;  // roots leave along their direction
+        std::sort(cand, cand + 3, [](const Candidate& a, const Candidate& b) {
+          return a.score < b.score || (a.score == b.score && a.dir < b.dir);
+        });
+        if (cand[0].dir < 0) {  // nowhere to go
+          cracks[c].end = End::Exhausted;
+          continue;
+        }
+        const Candidate best = cand[0];
+        // Branching (report §5.2.4): in weak areas or where the runner-up is about
+        // as weak as the choice; the branch takes the second-best look-ahead
+        // direction, the next-best when that one is taken.
+        bool spawn = false;
+        if (st.depth < m.branch_depth && st.force >= m.branch_min_force &&
+            st.since_branch >= m.branch_spacing && static_cast<int>(cracks.size()) < kMaxCracks) {
+          double stepw = LEN[best.dir] * unit;
+          double prob = 0;
+          if (S[p.j * W + p.i] >= m.branch_weak) prob += branch_rate * stepw;
+          if (cand[1].dir >= 0 && cand[1].score - best.score < m.branch_tie) prob += branch_tie_rate * stepw;
+          if (prob > 0 && rng.uniform() < prob) spawn = true;
+        }
+        bool alive = advance(c, best);
+        if (alive) next.push_back(c);
+        if (spawn) {
+          for (int k = 1; k < 3; ++k) {
+            const Candidate& b = cand[k];
+            if (b.dir < 0 || b.collide || b.node == best.node || owner_[b.node] >= 0) continue;
+            // Not into another crack's stress shadow: a branch born beside a
+            // third crack would only close a sliver of a cell a step later.
+            bool shadowed = false;
+            int bi = b.node % W, bj = b.node / W;
+            if (!boundary(bi, bj))
+              for (int k = 0; k < 8 && !shadowed; ++k) {
+                int o = owner_[b.node + DY[k] * W + DX[k]];
+                shadowed = o >= 0 && o != c;
+              }
+            if (shadowed) continue;
+            Live& ps = live_state[c];
+            Live bs;
+            double side = (DX[best.dir] * DY[b.dir] - DY[best.dir] * DX[b.dir]) >= 0 ? 1.0 : -1.0;
+            double a = side * m.branch_angle * M_PI / 180.0;
+            bs.gx = ps.gx * std::cos(a) - ps.gy * std::sin(a);
+            bs.gy = ps.gx * std::sin(a) + ps.gy * std::cos(a);
+            bs.heading = b.dir;
+            bs.force = ps.force * m.branch_share;
+            ps.force -= bs.force;
+            ps.since_branch = 0;
+            bs.depth = ps.depth + 1;
+            Crack nb;
+            nb.id = static_cast<int>(cracks.size());
+            nb.branch = true;
+            nb.parent = c;
+            nb.force = bs.force;
+            nb.path.reserve(64);
+            nb.path.push_back(p);
+            const int id = nb.id;
+            cracks.push_back(std::move(nb));
+            live_state.push_back(bs);
+            if (advance(id, b)) next.push_back(id);
+            break;
+          }
+        }
+      }
+      first_round = false;
+      live.swap(next);
+    }
   }
 
   // A root that could not take a single step has no edge: drop it and

@@ -69,6 +69,7 @@ Json cracks_to_json(const std::vector<Crack>& cracks) {
     else
       j["junction"] = nullptr;
     j["force"] = c.force;
+    if (c.ring) j["ring"] = true;
     arr.push_back(std::move(j));
   }
   return arr;
@@ -120,6 +121,11 @@ std::vector<Crack> cracks_from_json(const Json& arr, int w, int h, const std::st
       fail_input(file, at + ".junction: only a collision has a junction");
     }
     if (o.contains("force")) c.force = need_number(o, "force", file, at);
+    if (o.contains("ring")) {
+      if (!o["ring"].is_boolean()) fail_input(file, at + ".ring: expected true or false");
+      c.ring = o["ring"].get<bool>();
+      if (c.ring && !c.branch) fail_input(file, at + ".ring: a concentric crack is a branch of the radial it left");
+    }
     out.push_back(std::move(c));
   }
   // Cross-references, now that every path is known.
@@ -155,7 +161,7 @@ Json grow_to_json(const GrowResult& r, const GrowOptions& o, const CrackMaterial
   p["impact_radius"] = o.impact_radius;
   p["force"] = o.force;
   p["material"] = o.material;
-  p["roots"] = o.roots;
+  p["roots"] = o.roots > 0 ? Json(o.roots) : Json(nullptr);
   p["seed"] = o.seed;
   p["channel"] = o.channel;
   p["invert"] = o.invert;
@@ -178,21 +184,32 @@ Json grow_to_json(const GrowResult& r, const GrowOptions& o, const CrackMaterial
   else
     j["crush"] = nullptr;
   j["rotation"] = r.rotation;
+  Json model;
+  model["radials_from"] = r.plan.from_force ? "force" : "roots";
+  model["radials_wanted"] = r.plan.radials_wanted;
+  model["radials"] = r.plan.radials;
+  model["crush_auto"] = r.plan.crush_auto;
+  model["branch_scale"] = r.plan.branch_scale;
+  model["rings"] = r.plan.rings;
+  model["limit"] = r.plan.limit.empty() ? Json(nullptr) : Json(r.plan.limit);
+  j["model"] = model;
   j["cracks"] = cracks_to_json(r.cracks);
   Json st;
   std::map<std::string, int> ends = {{"edge", 0}, {"collision", 0}, {"exhausted", 0}};
-  int branches = 0;
+  int branches = 0, rings = 0;
   long nodes = 0;
   double length = 0;
   for (const Crack& c : r.cracks) {
     ++ends[end_name(c.end)];
-    branches += c.branch;
+    branches += c.branch && !c.ring;
+    rings += c.ring;
     nodes += static_cast<long>(c.path.size());
     for (size_t k = 1; k < c.path.size(); ++k)
       length += std::hypot(c.path[k].i - c.path[k - 1].i, c.path[k].j - c.path[k - 1].j);
   }
   st["cracks"] = static_cast<int>(r.cracks.size());
   st["branches"] = branches;
+  st["rings"] = rings;
   st["nodes"] = nodes;
   st["length"] = length;  // grid units (node steps)
   st["ends"] = ends;
@@ -261,21 +278,22 @@ void draw_cracks(Canvas& cv, const std::vector<Crack>& cracks, int w, int h, Gri
     for (auto& v : c) v = v * fade + 0.45f * (1 - fade);
     return c;
   };
-  const std::array<float, 3> root = mix({1.0f, 0.25f, 0.1f}), branch = mix({0.1f, 0.85f, 1.0f});
+  const std::array<float, 3> root = mix({1.0f, 0.25f, 0.1f}), branch = mix({0.1f, 0.85f, 1.0f}),
+                             ring = mix({0.75f, 0.4f, 1.0f});
   double thick = scale >= 3 ? 2.0 : 1.0;
   if (crush.on) {
     cv.circle(X(crush.ci), X(crush.cj), crush.radius * scale, mix({1.0f, 0.9f, 0.2f}));
   }
   for (const Crack& c : cracks)
     for (size_t k = 1; k < c.path.size(); ++k)
-      cv.line(X(c.path[k - 1].i), X(c.path[k - 1].j), X(c.path[k].i), X(c.path[k].j), c.branch ? branch : root, thick);
+      cv.line(X(c.path[k - 1].i), X(c.path[k - 1].j), X(c.path[k].i), X(c.path[k].j), c.ring ? ring : (c.branch ? branch : root), thick);
   if (!markers) return;
   double rm = std::max(2.0, scale * 1.2);
   for (const Crack& c : cracks) {
     GridPt e = c.path.back();
     if (c.end == End::Collision) cv.disc(X(e.i), X(e.j), rm, {1.0f, 0.2f, 1.0f});
     else if (c.end == End::Exhausted) cv.disc(X(e.i), X(e.j), rm, {1.0f, 1.0f, 1.0f});
-    if (c.branch) cv.disc(X(c.path.front().i), X(c.path.front().j), rm * 0.8, {0.2f, 1.0f, 0.3f});
+    if (c.branch && !c.ring) cv.disc(X(c.path.front().i), X(c.path.front().j), rm * 0.8, {0.2f, 1.0f, 0.3f});
   }
   cv.disc(X(impact.i), X(impact.j), rm * 2, {1.0f, 0.9f, 0.1f});
 }

@@ -39,6 +39,13 @@ std::vector<CrackMaterial> builtins() {
     m.branch_spacing = 0.025;
     m.branch_angle = 45.0;
     m.branch_depth = 5;
+    // The most brittle: the most radials, and a spider web of rings.
+    m.brittleness = 1.0;
+    m.branch_force = 0.25;
+    m.ring_first = 0.045;
+    m.ring_ratio = 1.6;
+    m.ring_reach = 0.22;
+    m.ring_steer = 1.2;
     v.push_back(m);
   }
   {
@@ -64,6 +71,12 @@ std::vector<CrackMaterial> builtins() {
     m.branch_spacing = 0.04;
     m.branch_angle = 50.0;
     m.branch_depth = 4;
+    m.brittleness = 0.8;
+    m.branch_force = 0.2;
+    m.ring_first = 0.06;
+    m.ring_ratio = 1.8;
+    m.ring_reach = 0.16;
+    m.ring_steer = 1.0;
     v.push_back(m);
   }
   {
@@ -90,6 +103,8 @@ std::vector<CrackMaterial> builtins() {
     m.branch_spacing = 0.08;
     m.branch_angle = 55.0;
     m.branch_depth = 2;
+    m.brittleness = 0.5;  // quasi-brittle: few radials, no rings
+    m.branch_force = 0.1;
     v.push_back(m);
   }
   {
@@ -119,6 +134,8 @@ std::vector<CrackMaterial> builtins() {
     m.branch_depth = 3;
     m.grain_angle = 0.0;
     m.grain_anisotropy = 1.0;
+    m.brittleness = 0.4;  // fibrous: splits rather than shatters
+    m.branch_force = 0.1;
     v.push_back(m);
   }
   return v;
@@ -154,6 +171,18 @@ const Field kFields[] = {
     {"grain_anisotropy", &CrackMaterial::grain_anisotropy, 0, 100, false},
 };
 
+// The impact model's fields (impact_model.cpp): optional in a file, so a
+// material written before them still loads (with CrackMaterial's defaults:
+// brittleness 0.5, no rings, branching independent of force).
+const Field kModelFields[] = {
+    {"brittleness", &CrackMaterial::brittleness, 0, 10, true},
+    {"branch_force", &CrackMaterial::branch_force, 0, 2, false},
+    {"ring_first", &CrackMaterial::ring_first, 0, 1, false},
+    {"ring_ratio", &CrackMaterial::ring_ratio, 1, 10, true},
+    {"ring_reach", &CrackMaterial::ring_reach, 0, 10, false},
+    {"ring_steer", &CrackMaterial::ring_steer, 0, 10, false},
+};
+
 std::string num(double d) {
   Json j = d;
   std::string s = dump_canonical(j);
@@ -174,6 +203,7 @@ Json material_to_json(const CrackMaterial& m) {
   j["name"] = m.name;
   j["description"] = m.description;
   for (const Field& f : kFields) j[f.key] = m.*(f.value);
+  for (const Field& f : kModelFields) j[f.key] = m.*(f.value);
   j["branch_depth"] = m.branch_depth;
   return j;
 }
@@ -190,20 +220,24 @@ CrackMaterial material_from_json(const Json& j, const std::string& file) {
   if (version < 1) fail_input(file, "version: must be 1");
   std::set<std::string> known = {"format", "version", "generator", "name", "description", "branch_depth"};
   for (const Field& f : kFields) known.insert(f.key);
+  for (const Field& f : kModelFields) known.insert(f.key);
   for (auto it = j.begin(); it != j.end(); ++it)
     if (!known.count(it.key())) fail_input(file, "unknown field \"" + it.key() + "\"");
   CrackMaterial m;
   m.name = need_string(j, "name", file);
   if (m.name.empty()) fail_input(file, "name: must not be empty");
   if (j.contains("description")) m.description = need_string(j, "description", file);
-  for (const Field& f : kFields) {
+  auto take = [&](const Field& f) {
     double d = need_number(j, f.key, file);
     bool low = f.lo_open ? d <= f.lo : d < f.lo;
     if (low || d > f.hi)
       fail_input(file, std::string(f.key) + ": " + num(d) + " is outside " + (f.lo_open ? "(" : "[") + num(f.lo) +
                            ", " + num(f.hi) + "]");
     m.*(f.value) = d;
-  }
+  };
+  for (const Field& f : kFields) take(f);
+  for (const Field& f : kModelFields)
+    if (j.contains(f.key)) take(f);
   long long depth = need_int(j, "branch_depth", file);
   if (depth < 0 || depth > 16) fail_input(file, "branch_depth: " + std::to_string(depth) + " is outside [0, 16]");
   m.branch_depth = static_cast<int>(depth);

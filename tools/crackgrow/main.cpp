@@ -19,13 +19,15 @@ int main(int argc, char** argv) {
                  "Crushed disc radius, as a fraction of the grid's width (0 = point impact)")
       ->check(CLI::Range(0.0, 0.25))
       ->capture_default_str();
-  app.add_option("--force", o.force, "Force each root sets out with (> 0; 1 = a grid width through black glass / cost)")
+  app.add_option("--force", o.force,
+                 "Impact force (> 0; 1 = the reference hit): sets the radial count (~ sqrt(force) x the "
+                 "material's brittleness), reach, branching and concentric rings")
       ->capture_default_str();
   app.add_option("--material", o.material, "glass, ceramic, stone, wood, or a crackkit.material JSON file")
       ->capture_default_str();
-  app.add_option("--roots", o.roots, "Number of root cracks (1-8; up to 64 with --impact-radius)")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
+  app.add_option("--roots", o.roots,
+                 "Override the model's radial count (1-8; up to 64 with --impact-radius); default: from --force")
+      ->check(CLI::Range(1, 64));
   app.add_option("--seed", o.seed, "Seed of the meander and branching")->capture_default_str();
   app.add_option("--channel", o.channel, "Strength channel: auto (alpha if any, else luma), alpha, luma, or an index")
       ->capture_default_str();

@@ -17,7 +17,7 @@ def put(name, d):
 d = dict(g); d["format"] = "crackkit.grow"; put("mat_wrong_format.json", d)
 d = dict(g); d["version"] = 2; put("mat_newer.json", d)
 d = dict(g); del d["cost"]; put("mat_missing.json", d)
-d = dict(g); d["brittleness"] = 3; put("mat_extra.json", d)
+d = dict(g); d["toughness"] = 3; put("mat_extra.json", d)
 d = dict(g); d["cost"] = "high"; put("mat_type.json", d)
 d = dict(g); d["floor"] = 2.0; put("mat_range.json", d)
 d = dict(g); d["branch_depth"] = 2.5; put("mat_fraction.json", d)

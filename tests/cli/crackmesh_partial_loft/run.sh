@@ -3,8 +3,9 @@
 # crackmesh lofts through the first layers only (2 of 4, with the default
 # chain simplification) instead of falling back to straight walls, says so,
 # and the pattern it writes fractures a closed box into closed pieces that
-# conserve its volume.
-crackgrow -q $DATA/textures/radial.png -o grow.json --grid 257x257 --impact 0.75,0.25 --material $DATA/materials/stone.json &&
+# conserve its volume. (--roots 4 pins the entry as it was grown before the
+# impact model set the radial count: stone at force 1 grows 3 on average.)
+crackgrow -q $DATA/textures/radial.png -o grow.json --grid 257x257 --impact 0.75,0.25 --material $DATA/materials/stone.json --roots 4 &&
 cracklayer -q grow.json -o layers.json --layers 4 --depth 0.1 &&
 crackenclose -q layers.json -o pslg.json --mode clockwise --fallback extend &&
 crackvolumize -q pslg.json -o cells.json || echo "stages: exit $?"
