@@ -928,7 +928,16 @@ Pslg enclose(const LayersInput& in, EncloseMode mode, const std::string& file, E
       segs.push_back({e.a, e.b});
     }
     std::string problem = cells::check_strict_pslg(pl.vertices, segs);
-    if (!problem.empty()) fail_input(file, where_of(k) + ": the graph is not planar: " + problem);
+    if (!problem.empty()) {
+      // In clockwise mode the cracks alone were found planar (outer_contour),
+      // so a crossing here is a join's; in extend mode it may be an
+      // extension's. Either way the mode could not enclose them, and
+      // crackenclose's fallback takes over (rect, last, finds crossing
+      // cracks of the input itself: those stay bad input).
+      if (mode != EncloseMode::Rect)
+        throw CannotEnclose(file, where_of(k) + ": the graph is not planar: " + problem);
+      fail_input(file, where_of(k) + ": the graph is not planar: " + problem);
+    }
     p.layers.push_back(std::move(pl));
   }
   p.has_grid = true;
