@@ -63,10 +63,18 @@ class Router {
     std::fill(occ_.begin(), occ_.end(), -1);
     std::fill(edges_.begin(), edges_.end(), 0);
     for (size_t s = 0; s < segs.size(); ++s) place(segs, static_cast<int>(s), true);
+    // The layer above as it stands, before any segment moves: a re-routed
+    // segment keeps inside the corridor its neighbours leave there (the two
+    // faces beside it one layer up), so its lofted wall never passes through
+    // a neighbour's wall between the two layers.
+    above_occ_ = occ_;
+    above_edges_ = edges_;
     int moved = 0;
     for (size_t s = 0; s < segs.size(); ++s) {
       int sid = static_cast<int>(s);
       place(segs, sid, false);
+      sid_ = sid;
+      own_ = &segs[s].nodes;
       // A route that would swing round another part of the graph is refused;
       // a narrower corridor then tries to keep what can be kept.
       std::vector<GridPt> route;
@@ -150,10 +158,15 @@ class Router {
         size_t q = static_cast<size_t>(qj) * w_ + qi;
         if (corridor_[q] != tick_ && q != B) continue;
         if (q != B && (occ_[q] != -1 || blocked_[q] || boundary(qi, qj))) continue;
+        if (q != B && above_occ_[q] >= 0 && above_occ_[q] != sid_) continue;  // another segment's node one layer up
         if (edges_[p] & (1u << d)) continue;
         if (d & 1) {
           size_t e = static_cast<size_t>(pj + DY[wrap8(d - 1)]) * w_ + (pi + DX[wrap8(d - 1)]);
           if (edges_[e] & (1u << wrap8(d + 2))) continue;
+          // Nor across another segment's diagonal one layer up.
+          if ((above_edges_[e] & (1u << wrap8(d + 2))) && above_occ_[e] != sid_ &&
+              !(above_occ_[e] == -2 && own_diagonal(e, d)))
+            continue;
         }
         double nd = it.first + step_[d] * (m_.floor + (1.0 - m_.floor) * (1.0 - g.s[q]));
         if (stamp_[q] != tick_ || nd < dist_[q]) {
@@ -175,6 +188,17 @@ class Router {
     out.push_back(old.front());
     std::reverse(out.begin(), out.end());
     return true;
+  }
+
+  // Whether the diagonal leaving topology node e in direction d + 2 is a step
+  // of the segment being routed, one layer up (its own old wall may be crossed).
+  bool own_diagonal(size_t e, int d) const {
+    const auto& n = *own_;
+    GridPt a{static_cast<int>(e % w_), static_cast<int>(e / w_)};
+    GridPt b{a.i + DX[wrap8(d + 2)], a.j + DY[wrap8(d + 2)]};
+    for (size_t k = 1; k < n.size(); ++k)
+      if ((n[k - 1] == a && n[k] == b) || (n[k - 1] == b && n[k] == a)) return true;
+    return false;
   }
 
   // True when the loop old route + reversed new route winds around no node and
@@ -236,8 +260,10 @@ class Router {
   int w_, h_;
   const CrackMaterial& m_;
   double step_[8];
-  std::vector<int32_t> occ_;
-  std::vector<uint8_t> edges_, blocked_, from_;
+  std::vector<int32_t> occ_, above_occ_;
+  std::vector<uint8_t> edges_, above_edges_, blocked_, from_;
+  int sid_ = -1;                           // the segment being routed
+  const std::vector<GridPt>* own_ = nullptr;  // its route one layer up
   std::vector<uint32_t> stamp_, corridor_;
   std::vector<double> dist_;
   uint32_t tick_ = 0;
