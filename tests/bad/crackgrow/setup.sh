@@ -21,6 +21,8 @@ d = dict(g); d["toughness"] = 3; put("mat_extra.json", d)
 d = dict(g); d["cost"] = "high"; put("mat_type.json", d)
 d = dict(g); d["floor"] = 2.0; put("mat_range.json", d)
 d = dict(g); d["branch_depth"] = 2.5; put("mat_fraction.json", d)
+d = dict(g); d["brittleness"] = 0; put("mat_brittleness_zero.json", d)
+d = dict(g); d["ring_ratio"] = 0.9; put("mat_ring_ratio.json", d)
 open("mat_huge.json", "w").write(open("glass.json").read().replace('"cost": 0.7', '"cost": 1e400'))
 open("mat_nan.json", "w").write(open("glass.json").read().replace('"cost": 0.7', '"cost": NaN'))
 P
