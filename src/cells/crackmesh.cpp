@@ -510,6 +510,36 @@ void run_crackmesh(const MeshOptions& o) {
     Built b = build(tol);
     if (b.lp.wall_triangles < best.lp.wall_triangles) best = std::move(b);
   }
+  // Still over budget at the coarsest tolerance: the pattern has so many
+  // cells that its chains are single segments already, and every lofted
+  // layer adds a band of wall triangles. The deepest layers (the coarsest
+  // detail) go first, until the pattern fits; PATTERN.json says why.
+  if (o.wall_budget > 0 && best.lp.wall_triangles > o.wall_budget && best.walls == "loft" && best.lofted_layers > 1) {
+    CellsDoc s = d;
+    simplify_chains(s, best.simp.tolerance);
+    const size_t had = best.lofted_layers;
+    for (size_t k = had - 1; k >= 1 && best.lp.wall_triangles > o.wall_budget; --k) {
+      LoftedPattern q;
+      if (k == 1) {
+        q = loft_cells(s, file, true);
+      } else {
+        CellsDoc part = s;
+        part.layers.resize(k);
+        q = loft_cells(part, file);
+        bool crossed = false;
+        for (const auto& v : q.volumes)
+          crossed = crossed || cells::volume_self_intersects(q.vertices, q.triangles, v.first, v.count);
+        if (crossed) continue;
+      }
+      best.lp = std::move(q);
+      best.lofted_layers = k;
+      if (k == 1) best.walls = "straight";
+      best.reason = "over the wall budget of " + std::to_string(o.wall_budget) + " triangles when lofted through " +
+                    std::to_string(had) + " layers";
+      best.warning = best.reason + (k == 1 ? std::string("; writing straight walls")
+                                           : "; lofting through the first " + std::to_string(k) + " layers only");
+    }
+  }
   if (!o.quiet) {
     if (!best.warning.empty())
       std::fprintf(stderr, "crackmesh: warning: %s: %s\n", file.c_str(), best.warning.c_str());
