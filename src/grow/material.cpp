@@ -44,7 +44,7 @@ std::vector<CrackMaterial> builtins() {
     m.branch_force = 0.25;
     m.ring_first = 0.045;
     m.ring_ratio = 1.6;
-    m.ring_reach = 0.22;
+    m.ring_reach = 0.16;
     m.ring_steer = 1.2;
     v.push_back(m);
   }
