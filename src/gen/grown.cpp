@@ -97,12 +97,7 @@ Pattern PatternGrower::grow(Vec2 uv, const GrowPatternOptions& o) const {
   LayersInput in = layers_input(layers, doc, o.depth, name_);
   in.has_uv = true;
   in.impact_uv = uv;
-  Pslg pslg;
-  try {
-    pslg = enclose(in, EncloseMode::Clockwise, name_);
-  } catch (const Error&) {
-    pslg = enclose(in, EncloseMode::Extend, name_);  // crackenclose's fallback
-  }
+  const Pslg pslg = enclose_with_fallback(in, EncloseMode::Clockwise, "extend", name_);
   const CellsDoc cells = volumize(pslg, name_);
   return pattern_of(mesh_pattern(cells, name_, MeshParams{}), cells);
 }
