@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "crackkit/manifold.hpp"
+#include "repair_detail.hpp"
 
 namespace crackkit {
 
@@ -64,6 +65,8 @@ bool clean_solid(const std::vector<Vec3>& gpos, const std::vector<Tri>& tris) {
   // and a pair facing each other is a component of its own.
   EdgeUse e = edge_use(gpos.size(), tris, false);
   if (e.collapsed || e.extra_directed || e.overused_edges || e.duplicate_triangles || e.boundary_edges) return false;
+  for (const Tri& t : tris)
+    if (repair_detail::zero_area(gpos[t[0]], gpos[t[1]], gpos[t[2]])) return false;
   std::vector<uint32_t> parent(gpos.size());
   for (uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
   auto find = [&](uint32_t x) {
@@ -85,6 +88,10 @@ bool clean_solid(const std::vector<Vec3>& gpos, const std::vector<Tri>& tris) {
   return v > 0;
 }
 
+}  // namespace
+
+namespace {
+void apply(Mesh& m, const std::vector<char>& keep, const std::vector<char>& flip, Mesh& mesh);
 }  // namespace
 
 void repair_mesh(Mesh& mesh, const RepairOptions& opt, RepairReport& report) {
@@ -403,10 +410,26 @@ void repair_mesh(Mesh& mesh, const RepairOptions& opt, RepairReport& report) {
   fix("cavity", cavities,
       "turned " + count_of(cavities, "closed component", "closed components") + " inside another inward (a cavity)");
 
-  if (!report.changed()) return;  // nothing found: the input as it was
+  if (report.changed()) apply(m, keep, flip, mesh);
+  // 5. Zero-area triangles with three distinct corners (needles, caps): on
+  // the mesh as repaired so far (mesh_repair_caps.cpp).
+  size_t left = 0;
+  const size_t caps = repair_detail::repair_zero_area(mesh, left);
+  fix("zero_area", caps,
+      "repaired " + count_of(caps, "zero-area triangle", "zero-area triangles") +
+          " with three distinct corners on a line (the neighbour across its long edge split at its middle corner)");
+  fix("zero_area_kept", left,
+      count_of(left, "zero-area triangle", "zero-area triangles") +
+          " with three distinct corners kept (no edge flip keeps the surface a 2-manifold)");
+}
 
-  // Apply: flips (a corner whose normal disagrees with the new winding gets
-  // its own vertex, normal negated) and drops; unused vertices go.
+namespace {
+
+// Applies the flips (a corner whose normal disagrees with the new winding
+// gets its own vertex, normal negated) and drops of repair_mesh's steps 2-4
+// to m, into mesh; unused vertices go.
+void apply(Mesh& m, const std::vector<char>& keep, const std::vector<char>& flip, Mesh& mesh) {
+  const size_t nt = m.triangles.size();
   std::vector<uint32_t> negated(m.positions.size(), UINT32_MAX);
   Mesh out;
   out.materials = m.materials;
@@ -449,5 +472,7 @@ void repair_mesh(Mesh& mesh, const RepairOptions& opt, RepairReport& report) {
   out.tri_material = std::move(mats);
   mesh = std::move(out);
 }
+
+}  // namespace
 
 }  // namespace crackkit

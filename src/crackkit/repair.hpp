@@ -20,7 +20,8 @@ struct RepairOptions {
 
 // One kind of fix and how often it was made.
 struct RepairFix {
-  std::string kind;   // weld_near, collapsed, duplicate, double_sided, orient, outward, cavity, not_orientable
+  std::string kind;   // weld_near, collapsed, duplicate, double_sided, orient, outward, cavity, not_orientable,
+                      // zero_area, zero_area_kept
   size_t count = 0;
   std::string what;   // one line for a warning
 };
@@ -43,7 +44,11 @@ struct RepairReport {
 //     cannot be, a Moebius band, is reported and left);
 //  4. each closed component faces outward, or inward when it lies inside an
 //     odd number of other closed components (a cavity), by its signed volume
-//     and ray parity against the others.
+//     and ray parity against the others;
+//  5. each zero-area triangle with three distinct corners (a needle or cap:
+//     the corners on one line) is removed by flipping its long edge (the
+//     neighbour across it split at the middle corner, the same surface), or
+//     dropped when that edge is on the border (mesh_repair_caps.cpp).
 // A flipped triangle keeps its corner normals where they agree with its new
 // winding and gets its own corners, normals negated, where they do not.
 // In place; `mesh` is not touched when nothing needs fixing (a closed,

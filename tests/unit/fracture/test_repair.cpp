@@ -188,3 +188,37 @@ TEST(Repair, AssemblySharingAFaceBecomesOneSolid) {
   EXPECT_TRUE(std::find(k.begin(), k.end(), "double_sided") != k.end());
   repaired_and_broken("assembly", m, kinds(report), 2);
 }
+
+TEST(Repair, CapsAndNeedlesAreFlippedAway) {
+  // A closed box with a zero-area triangle on its first face: the diagonal
+  // a-c of a quad split at m by one of its two triangles, and the triangle
+  // (a, c, m) with three distinct corners on one line closing the gap. m at
+  // the middle (a cap) or 1/64 from c (a needle); both exactly on the line.
+  for (double at : {0.5, 63.0 / 64}) {
+    SCOPED_TRACE(at);
+    Mesh m = faces_box({-1, -1, -1}, {1, 1, 1}, 2);
+    const uint32_t a = m.triangles[1][0], c = m.triangles[1][1], d = m.triangles[1][2];
+    const uint32_t mid = static_cast<uint32_t>(m.positions.size());
+    m.positions.push_back(m.positions[a] + (m.positions[c] - m.positions[a]) * at);
+    m.triangles[1] = {a, mid, d};
+    m.triangles.push_back({mid, c, d});
+    m.triangles.push_back({a, c, mid});
+    m.tri_material.resize(m.triangles.size(), 0);
+    PositionTopology before = topology_by_position(m.positions, m.triangles);
+    ASSERT_EQ(before.zero_area, 1u);
+    ASSERT_EQ(before.boundary_edges + before.overused_edges + before.misoriented_edges, 0u);
+    RepairReport report;
+    Mesh r = repaired(m, RepairOptions{}, report);
+    ASSERT_EQ(kinds(report), std::vector<std::string>{"zero_area"});
+    EXPECT_EQ(report.fixes[0].count, 1u);
+    PositionTopology after = topology_by_position(r.positions, r.triangles);
+    EXPECT_EQ(after.zero_area, 0u);
+    EXPECT_EQ(after.boundary_edges + after.overused_edges + after.misoriented_edges + after.duplicate_triangles, 0u);
+    EXPECT_EQ(checks::volume_of(r), 8.0) << "the same surface";
+    repaired_and_broken("zero-area", m, {"zero_area"}, 8);
+    // Repaired once, nothing is left to repair.
+    RepairReport again;
+    repaired(r, RepairOptions{}, again);
+    EXPECT_FALSE(again.changed());
+  }
+}
