@@ -13,15 +13,18 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "../tests/unit/fracture/fracture_fixtures.hpp"
+#include "../tests/unit/fracture/selfx_fixtures.hpp"
 #include "bench_meshes.hpp"
 #include "crackkit/fracture.hpp"
 #include "crackkit/fracture_split.hpp"
+#include "crackkit/error.hpp"
 #include "crackkit/mesh.hpp"
 #include "crackkit/repair.hpp"
 
@@ -46,6 +49,20 @@ double median_ms(int reps, F&& f) {
   return t[t.size() / 2];
 }
 
+// Median of `reps` runs of f, in ms of this process's CPU time (all its
+// threads): on a loaded machine the wall time measures the neighbours.
+template <class F>
+double median_cpu_ms(int reps, F&& f) {
+  std::vector<double> t;
+  for (int k = 0; k < reps; ++k) {
+    const std::clock_t c0 = std::clock();
+    f();
+    t.push_back(1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
 using fixtures::welded;
 
 Mesh moved(Mesh m, Vec3 by) {
@@ -53,46 +70,108 @@ Mesh moved(Mesh m, Vec3 by) {
   return m;
 }
 
-// The blocky character of tests/cli/fracture_character: six boxes, 4 x 4
-// quads a face, pushed into one another.
-Mesh character() {
-  const std::array<std::array<Vec3, 2>, 6> boxes{{{{{-0.5, 0.0, -0.25}, {0.5, 1.5, 0.25}}},
-                                                   {{{-0.3, 1.4, -0.3}, {0.3, 2.0, 0.3}}},
-                                                   {{{0.42, 1.0, -0.15}, {1.4, 1.3, 0.15}}},
-                                                   {{{-1.4, 1.05, -0.12}, {-0.42, 1.35, 0.18}}},
-                                                   {{{0.07, -1.2, -0.2}, {0.43, 0.1, 0.2}}},
-                                                   {{{-0.43, -1.2, -0.22}, {-0.07, 0.1, 0.18}}}}};
-  std::vector<NamedMesh> parts;
-  for (const auto& b : boxes) {
-    Mesh m;
-    const int n = 4;
-    for (int axis = 0; axis < 3; ++axis)
-      for (int side : {0, 1}) {
-        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-        const uint32_t o = static_cast<uint32_t>(m.positions.size());
-        for (int j = 0; j <= n; ++j)
-          for (int i = 0; i <= n; ++i) {
-            Vec3 p;
-            p[axis] = b[side][axis];
-            p[u] = i == n ? b[1][u] : b[0][u] + (b[1][u] - b[0][u]) * i / n;
-            p[v] = j == n ? b[1][v] : b[0][v] + (b[1][v] - b[0][v]) * j / n;
-            m.positions.push_back(p);
-          }
-        for (int j = 0; j < n; ++j)
-          for (int i = 0; i < n; ++i) {
-            const uint32_t a = o + j * (n + 1) + i, bb = a + 1, c = a + n + 2, d = a + n + 1;
-            if (side) m.triangles.push_back({a, bb, c}), m.triangles.push_back({a, c, d});
-            else m.triangles.push_back({a, c, bb}), m.triangles.push_back({a, d, c});
-          }
-      }
-    m.tri_material.assign(m.triangles.size(), 0);
-    m.materials.push_back(Material{});
-    parts.push_back({"part", m, Json::object(), {}});
+using fixtures::blocky_character;
+
+// Rule names for the table.
+const char* rule_name(SolidRule r) {
+  switch (r) {
+    case SolidRule::Autorefine: return "autorefine (CGAL)";
+    case SolidRule::Winding: return "winding number";
+    case SolidRule::OuterHull: return "outer hull";
+    case SolidRule::ComponentUnion: return "union of parts";
   }
-  Mesh all = merge_parts(parts);
-  RepairReport r;
-  repair_mesh(all, RepairOptions{}, r);
-  return all;
+  return "?";
+}
+
+double geo_volume6(const GeoMesh& g) {
+  double v = 0;
+  for (const auto& t : g.tris) v += dot(g.points[t[0]], cross(g.points[t[1]], g.points[t[2]]));
+  return v / 6;
+}
+
+// The measurement behind FractureOptions::solid_rule (docs/fracture.md,
+// "Self-intersections"): per case and rule, the time to prepare and resolve
+// the target (a fracture whose pattern misses, as resolve_row), then a
+// fracture through the middle from above: pieces closed by position (the
+// manifest's `closed`, crackkit's topology_by_position) and the pieces'
+// volumes against the solid's (`reference`).
+void rule_table() {
+  struct Case {
+    const char* name;
+    Mesh mesh;
+    double reference;
+  };
+  auto union_volume = [](const Mesh& m) {
+    GeoMesh out;
+    std::vector<int> src;
+    return resolve_self_intersections(welded(m), out, src, SolidRule::ComponentUnion) ? geo_volume6(out) : -1;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"two overlapping cubes", fixtures::overlapping_cubes(), 2 - 0.5 * 0.7 * 0.8});
+  cases.push_back({"blocky character (6 boxes)", blocky_character(), 0});
+  cases.push_back({"limb character (9 parts, level 3)", fixtures::limb_character(3), 0});
+  cases.push_back({"three blobs (level 4)", fixtures::blobs(4), 0});
+  cases.push_back({"hollow ball, overlapped (level 3)", fixtures::hollow_ball_overlapped(3), 0});
+  cases[1].reference = union_volume(cases[1].mesh);
+  cases[2].reference = union_volume(cases[2].mesh);
+  cases[3].reference = union_volume(cases[3].mesh);
+  {
+    // The two balls' union less the cavity (which neither touches).
+    Mesh outer = fixtures::merged({fixtures::icosphere(3, 1.0), fixtures::icosphere(3, 0.5, {1.2, 0.05, -0.03})});
+    cases[4].reference = union_volume(outer) - signed_volume(fixtures::icosphere(3, 0.4, {0.02, -0.01, 0.03}));
+  }
+  std::printf("\nself-intersection rules (FractureOptions::solid_rule): resolve = prepare + check + resolve, CPU ms "
+              "(median of 3); then one fracture through the middle (3 x 3 grid from above)\n");
+  std::printf("%-34s %7s %-18s %9s %7s %8s %13s %12s\n", "case", "tris", "rule", "resolve", "pieces", "closed",
+              "volume", "rel_error");
+  for (Case& c : cases) {
+    RepairReport rr;
+    repair_mesh(c.mesh, RepairOptions{}, rr);
+    const Bounds b = bounds(c.mesh);
+    const Vec3 ext = b.hi - b.lo;
+    Pattern far = fixtures::loft(fixtures::jittered_grid(2, 0.5, 1), 0.1);
+    Pattern grid = fixtures::loft(fixtures::jittered_grid(3, 0.8, 3), 0.5);
+    Placement miss;
+    miss.origin = {100, 100, 100};
+    Placement pl;
+    pl.origin = {(b.lo.x + b.hi.x) / 2 + 0.013 * ext.x, (b.lo.y + b.hi.y) / 2 - 0.021 * ext.y, b.hi.z + 0.01 * ext.z};
+    pl.direction = {0, 0, -1};
+    pl.axis_x = {1, 0, 0};
+    pl.axis_y = {0, 1, 0};
+    pl.scale_xy = std::max(ext.x, ext.y);
+    pl.scale_z = 2.2 * ext.z + 0.01;  // the pattern is 0.5 deep: through the target
+    for (SolidRule rule : {SolidRule::Autorefine, SolidRule::Winding, SolidRule::OuterHull, SolidRule::ComponentUnion}) {
+      FractureOptions opt;
+      opt.solid_rule = rule;
+      std::string failed;
+      const double t = median_cpu_ms(3, [&] {
+        try {
+          fracture(c.mesh, far, miss, opt);
+        } catch (const Error& e) {
+          failed = e.what();
+        }
+      });
+      if (!failed.empty()) {
+        std::printf("%-34s %7zu %-18s %9.1f  fails: %s\n", c.name, c.mesh.triangles.size(), rule_name(rule), t,
+                    failed.c_str());
+        continue;
+      }
+      FractureResult r;
+      try {
+        r = fracture(c.mesh, grid, pl, opt);
+      } catch (const Error& e) {
+        std::printf("%-34s %7zu %-18s %9.1f  the cut fails: %s\n", c.name, c.mesh.triangles.size(), rule_name(rule), t,
+                    e.what());
+        continue;
+      }
+      size_t closed = 0;
+      double volume = 0;
+      for (const Piece& p : r.pieces) closed += p.closed, volume += p.volume;
+      std::printf("%-34s %7zu %-18s %9.1f %7zu %8zu %13.9f %12.2e\n", c.name, c.mesh.triangles.size(), rule_name(rule),
+                  t, r.pieces.size(), closed, volume, std::abs(volume - c.reference) / c.reference);
+    }
+    std::printf("%-34s %7s %-18s %9s %7s %8s %13.9f\n", "", "", "(reference)", "", "", "", c.reference);
+  }
 }
 
 }  // namespace
@@ -131,7 +210,7 @@ int main(int argc, char** argv) {
     check_row("two overlapping icospheres",
               welded(merge_parts({{"a", s, Json::object(), {}}, {"b", moved(s, {0.9, 0.2, 0.1}), Json::object(), {}}})));
   }
-  check_row("six-part character", welded(character()));
+  check_row("six-part character", welded(blocky_character()));
 
   std::printf("\nresolution of a self-intersecting target, as fracture does it (CGAL's autorefinement, the snap, "
               "repair and check; one run each)\n");
@@ -156,7 +235,8 @@ int main(int argc, char** argv) {
     resolve_row("two overlapping icospheres",
                 merge_parts({{"a", s, Json::object(), {}}, {"b", moved(s, {0.9, 0.2, 0.1}), Json::object(), {}}}));
   }
-  resolve_row("six-part character", character());
+  resolve_row("six-part character", blocky_character());
+  rule_table();
   benchmark::Shutdown();
   return 0;
 }

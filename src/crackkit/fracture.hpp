@@ -42,6 +42,9 @@
 
 namespace crackkit {
 
+// FractureOptions::solid_rule.
+enum class SolidRule { Autorefine, Winding, OuterHull, ComponentUnion };
+
 struct FractureOptions {
   // Force, relative to the target (1 = the default sizing; see place_pattern).
   // More force: a wider cracked zone (width grows as sqrt(force)), deeper
@@ -62,6 +65,13 @@ struct FractureOptions {
   // first (CGAL's autorefinement: the solid it bounds, overlaps as their
   // union) and fractured as that solid, with a warning; false: refused.
   bool resolve_self_intersections = true;
+  // How the solid a self-intersecting target bounds is made (docs/fracture.md,
+  // "Self-intersections", has the measurement behind the default):
+  // Autorefine: CGAL's autorefine_and_remove_self_intersections; Winding: the
+  // boundary of where the winding number is positive, on CGAL's autorefined
+  // surface; OuterHull: that without its cavities; ComponentUnion: CGAL's
+  // boolean union of the closed components (for parts that are each clean).
+  SolidRule solid_rule = SolidRule::Autorefine;
   // fracture(const Mesh&, ...): the target's components that are not
   // oriented 2-manifolds are kept whole, the rest cut (FractureTarget).
   bool keep_broken_components = true;

@@ -12,6 +12,10 @@
 
 #include "crackkit/vec.hpp"
 
+namespace crackkit {
+enum class SolidRule;  // crackkit/fracture.hpp
+}
+
 namespace crackkit::fracture_detail {
 
 struct GeoMesh {
@@ -140,14 +144,15 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
 bool self_intersects(const GeoMesh& target, unsigned threads = 1);
 // CGAL's own PMP::does_self_intersect, the oracle of the tests.
 bool self_intersects_cgal(const GeoMesh& target);
-// Resolves the target's self-intersections the way CGAL's (experimental)
-// autorefinement does: every intersection made an edge, the patches inside
-// the solid removed, the rest stitched, so `out` bounds the solid the target
-// encloses (overlapping parts: their union). `source`: per triangle of `out`,
-// the target triangle it lies in. False when CGAL gives up. Its new points
-// are rounded to doubles, so `out` may hold slivers between two vertices at
-// one position and must be welded, repaired and checked again.
-bool resolve_self_intersections(const GeoMesh& target, GeoMesh& out, std::vector<int>& source);
+// Resolves the target's self-intersections by `rule` (resolve_solid.cpp;
+// by default as CGAL's experimental autorefinement does: every intersection
+// made an edge, the patches inside the solid removed, the rest stitched), so
+// `out` bounds the solid the target encloses (overlapping parts: their
+// union). `source`: per triangle of `out`, the target triangle it lies in.
+// False when the rule gives up. The new points are rounded to doubles and
+// points within 1e-9 of the diagonal snapped together, so `out` may hold
+// repeated or facing triangles and must be repaired and checked again.
+bool resolve_self_intersections(const GeoMesh& target, GeoMesh& out, std::vector<int>& source, SolidRule rule);
 
 // Naive baseline (bench, cross-check): corefine_and_compute_intersection of the
 // whole target with each volume (keep_inside) or corefine_and_compute_difference

@@ -963,10 +963,10 @@ struct SelfIntersecting {};
 // The solid a closed, self-intersecting target bounds (resolve_self_intersections),
 // each triangle's corners with the attributes of the target triangle it lies
 // in (its own vertices, so no seam is lost). False when it cannot be resolved.
-bool resolved_solid(const Source& src, Mesh& out) {
+bool resolved_solid(const Source& src, SolidRule rule, Mesh& out) {
   GeoMesh g;
   std::vector<int> from;
-  if (!src.closed || !resolve_self_intersections(src.geo, g, from)) return false;
+  if (!src.closed || !resolve_self_intersections(src.geo, g, from, rule)) return false;
   const Mesh& m = *src.mesh;
   out = Mesh{};
   out.materials = m.materials;
@@ -1058,7 +1058,7 @@ FractureResult fracture_resolving(const Source& src, const Pattern& pattern, con
   double prepare = 0;
   std::call_once(src.resolving, [&] {
     auto t0 = Clock::now();
-    if (resolved_solid(src, src.solid)) {
+    if (resolved_solid(src, opt.solid_rule, src.solid)) {
       // Welded by position, and cleared of what the snapping of close
       // points (resolve_self_intersections) can leave: a triangle twice, or a
       // pair facing opposite ways.

@@ -43,12 +43,6 @@ struct Box {
   double lo[3], hi[3];
 };
 
-bool meet(const Box& a, const Box& b) {
-  for (int k = 0; k < 3; ++k)
-    if (a.hi[k] < b.lo[k] || b.hi[k] < a.lo[k]) return false;
-  return true;
-}
-
 // CGAL's do_faces_intersect on two distinct, non-degenerate triangles.
 bool faces_intersect(const GeoMesh& g, const std::array<uint32_t, 3>& ta, const std::array<uint32_t, 3>& tb) {
   auto pt = [&](uint32_t v) {

@@ -36,19 +36,12 @@
 #include "crackkit/error.hpp"
 #include "crackkit/fracture_split.hpp"
 #include "crackkit/geometry.hpp"
-
-namespace PMP = CGAL::Polygon_mesh_processing;
+#include "cgal_mesh.hpp"
 
 namespace crackkit::fracture_detail {
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using P3 = K::Point_3;
-using SM = CGAL::Surface_mesh<P3>;
-using VD = SM::Vertex_index;
-using FD = SM::Face_index;
-using HD = SM::Halfedge_index;
-using ED = SM::Edge_index;
+using namespace cgal;
 using Clock = std::chrono::steady_clock;
 
 // Corefinement checks the triangles near each intersection for
@@ -58,78 +51,6 @@ constexpr bool kCheckSelfIntersections = true;
 
 double secs(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
 
-struct PosHash {
-  size_t operator()(const Vec3& p) const {
-    auto h = [](double d) {
-      uint64_t u;
-      d = d == 0 ? 0.0 : d;  // -0 == +0
-      std::memcpy(&u, &d, 8);
-      return u;
-    };
-    uint64_t x = h(p.x) * 0x9E3779B97F4A7C15ULL;
-    x ^= h(p.y) + 0x7F4A7C159E3779B9ULL + (x << 6) + (x >> 2);
-    x ^= h(p.z) * 0xC2B2AE3D27D4EB4FULL + (x << 6) + (x >> 2);
-    return static_cast<size_t>(x ^ (x >> 31));
-  }
-};
-
-// Builds a Surface_mesh from triangles of `src` (a subset `faces`, or all).
-// A subset of a manifold mesh may pinch at a vertex; Surface_mesh cannot hold
-// that, so such a face gets its own copy of the vertex (same coordinates; the
-// welding later joins them again). Pinches lie on the subset's border, which
-// is outside the volume's box, so the copies never meet an intersection.
-// f:src holds the source triangle (>= 0) or -(1 + volume face).
-void build_mesh(const GeoMesh& src, const std::vector<uint32_t>* faces, bool as_cap, SM& out,
-                const std::string& what) {
-  auto fsrc = out.add_property_map<FD, int>("f:src", 0).first;
-  std::vector<VD> vmap(src.points.size(), SM::null_vertex());
-  auto vertex = [&](uint32_t i) {
-    if (vmap[i] == SM::null_vertex()) vmap[i] = out.add_vertex(P3(src.points[i].x, src.points[i].y, src.points[i].z));
-    return vmap[i];
-  };
-  size_t n = faces ? faces->size() : src.tris.size();
-  std::vector<uint32_t> failed;
-  auto add = [&](uint32_t t, bool duplicate) {
-    const auto& tri = src.tris[t];
-    VD a, b, c;
-    if (duplicate) {
-      auto nv = [&](uint32_t i) { return out.add_vertex(P3(src.points[i].x, src.points[i].y, src.points[i].z)); };
-      a = nv(tri[0]), b = nv(tri[1]), c = nv(tri[2]);
-    } else {
-      a = vertex(tri[0]), b = vertex(tri[1]), c = vertex(tri[2]);
-    }
-    FD f = out.add_face(a, b, c);
-    if (f == SM::null_face()) return false;
-    fsrc[f] = as_cap ? -(1 + static_cast<int>(t)) : static_cast<int>(t);
-    return true;
-  };
-  for (size_t k = 0; k < n; ++k) {
-    uint32_t t = faces ? (*faces)[k] : static_cast<uint32_t>(k);
-    if (!add(t, false)) failed.push_back(t);
-  }
-  // Retry once in the other order (add_face can fail only for the order), then copy vertices.
-  std::vector<uint32_t> still;
-  for (uint32_t t : failed)
-    if (!add(t, false)) still.push_back(t);
-  if (!still.empty() && as_cap)
-    fail_input("", what + " is not an oriented 2-manifold (" + std::to_string(still.size()) + " triangles do not fit)");
-  for (uint32_t t : still) add(t, true);
-  (void)what;
-}
-
-// Tracks which input triangle every sub-triangle of a corefined mesh lies in.
-struct SourceVisitor : PMP::Corefinement::Default_visitor<SM> {
-  int current1 = 0, current2 = 0;
-  SM* m1 = nullptr;
-  void before_subface_creations(FD f_old, SM& tm) {
-    auto p = tm.property_map<FD, int>("f:src").first;
-    (&tm == m1 ? current1 : current2) = p[f_old];
-  }
-  void after_subface_created(FD f_new, SM& tm) {
-    auto p = tm.property_map<FD, int>("f:src").first;
-    p[f_new] = &tm == m1 ? current1 : current2;
-  }
-};
 
 // Connected regions of faces that do not cross constrained edges.
 std::vector<int> regions(const SM& m, const SM::Property_map<ED, bool>& constrained, int& count) {
@@ -454,101 +375,6 @@ bool self_intersects_cgal(const GeoMesh& target) {
   SM m;
   build_mesh(target, nullptr, false, m, "the target");
   return PMP::does_self_intersect(m);
-}
-
-namespace {
-
-// Merges the points of g within `eps` of one another (each into the lowest
-// id of its cluster, through a grid of eps-cells) and drops the triangles
-// that collapse; `source` follows the triangles.
-void snap_close_points(GeoMesh& g, std::vector<int>& source, double eps) {
-  struct Cell {
-    int64_t x, y, z;
-    bool operator==(const Cell& o) const { return x == o.x && y == o.y && z == o.z; }
-  };
-  struct CellHash {
-    size_t operator()(const Cell& c) const {
-      return std::hash<int64_t>()(c.x * 73856093 ^ c.y * 19349663 ^ c.z * 83492791);
-    }
-  };
-  auto cell_of = [&](const Vec3& p) {
-    return Cell{static_cast<int64_t>(std::floor(p.x / eps)), static_cast<int64_t>(std::floor(p.y / eps)),
-                static_cast<int64_t>(std::floor(p.z / eps))};
-  };
-  std::unordered_map<Cell, std::vector<uint32_t>, CellHash> grid;
-  for (uint32_t v = 0; v < g.points.size(); ++v) grid[cell_of(g.points[v])].push_back(v);
-  std::vector<uint32_t> parent(g.points.size());
-  for (uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
-  auto find = [&](uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (uint32_t v = 0; v < g.points.size(); ++v) {
-    const Cell c = cell_of(g.points[v]);
-    for (int64_t dz = -1; dz <= 1; ++dz)
-      for (int64_t dy = -1; dy <= 1; ++dy)
-        for (int64_t dx = -1; dx <= 1; ++dx) {
-          auto it = grid.find(Cell{c.x + dx, c.y + dy, c.z + dz});
-          if (it == grid.end()) continue;
-          for (uint32_t w : it->second)
-            if (w > v && length(g.points[w] - g.points[v]) <= eps) {
-              uint32_t a = find(v), b = find(w);
-              if (a != b) parent[std::max(a, b)] = std::min(a, b);
-            }
-        }
-  }
-  size_t kept = 0;
-  for (size_t t = 0; t < g.tris.size(); ++t) {
-    std::array<uint32_t, 3> tri{find(g.tris[t][0]), find(g.tris[t][1]), find(g.tris[t][2])};
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
-    g.tris[kept] = tri;
-    source[kept++] = source[t];
-  }
-  g.tris.resize(kept);
-  source.resize(kept);
-}
-
-}  // namespace
-
-bool resolve_self_intersections(const GeoMesh& target, GeoMesh& out, std::vector<int>& source) {
-  SM m;
-  build_mesh(target, nullptr, false, m, "the target");
-  SourceVisitor vis;
-  vis.m1 = &m;
-  bool fixed = PMP::experimental::autorefine_and_remove_self_intersections(m, CGAL::parameters::visitor(vis));
-  if (!fixed) return false;  // the caller welds, repairs and checks what comes out
-  auto fsrc = m.property_map<FD, int>("f:src").first;
-  out = GeoMesh{};
-  source.clear();
-  std::vector<uint32_t> id(m.number_of_vertices() + m.number_of_removed_vertices(), UINT32_MAX);
-  for (FD f : m.faces()) {
-    std::array<uint32_t, 3> tri{};
-    int k = 0;
-    for (VD v : CGAL::vertices_around_face(m.halfedge(f), m)) {
-      if (k == 3) return false;
-      if (id[v] == UINT32_MAX) {
-        const P3& p = m.point(v);
-        id[v] = static_cast<uint32_t>(out.points.size());
-        out.points.push_back({p.x(), p.y(), p.z()});
-      }
-      tri[k++] = id[v];
-    }
-    if (k != 3) return false;
-    out.tris.push_back(tri);
-    source.push_back(fsrc[f]);
-  }
-  // The refinement rounds its new points to doubles: one point where an
-  // intersection falls on an edge of both parts can come out as two, a
-  // rounding error apart, with a sliver between them. Points within 1e-9 of
-  // the diagonal (far below any modelled feature, far above the rounding)
-  // are one; the slivers collapse, and the solid stays closed (a collapsed
-  // sliver's two other edges are one edge, used once each way).
-  Vec3 lo = out.points.empty() ? Vec3{} : out.points[0], hi = lo;
-  for (const Vec3& p : out.points)
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  const double eps = 1e-9 * length(hi - lo);
-  if (eps > 0) snap_close_points(out, source, eps);
-  return true;
 }
 
 }  // namespace crackkit::fracture_detail
