@@ -2,10 +2,12 @@
 # (closed, 1280 triangles, textured glass) exported by Assimp's own exporter
 # to DirectX .x (text), COLLADA, ASCII FBX, binary FBX and 3DS, plus the text
 # .x re-encoded by in/x_binary.py as binary .x ("xof 0303bin 0032") and as
-# MSZIP-compressed binary .x ("xof 0303bzip0032"), then broken: several
+# MSZIP-compressed binary .x ("xof 0303bzip0032") and text .x
+# ("xof 0303tzip0032"), then broken: several
 # pieces, every one closed (the manifest, and the repository's independent
 # checker tests/gltf/closed_by_position.py on each GLB, whose summary line is
-# recorded), their volumes summing to the target's, which is the OBJ's.
+# recorded), their volumes summing to the target's, which is the OBJ's; the
+# binary and compressed ones' pieces identical to the text file's.
 # Assimp 5.2.5 writes binary FBX without the null records that end nested
 # node lists (assimp issue #4686, fixed after 5.2.5) and its own reader
 # refuses that file, so: the file as exported must be either read or refused
@@ -26,9 +28,31 @@ for f in x:x collada:dae fbxa:fbx 3ds:3ds; do
   assimp export icosphere.obj ball.$ext -f$fmt >/dev/null 2>&1 || echo "assimp export -f$fmt failed"
   broken $ext ball.$ext
 done
-python3 x_binary.py ball.x ballbin.x ballbzip.x || echo "x_binary.py failed"
+python3 x_binary.py ball.x ballbin.x ballbzip.x balltzip.x || echo "x_binary.py failed"
 broken x-bin ballbin.x
 broken x-bzip ballbzip.x
+broken x-tzip balltzip.x
+# The binary and compressed files hold the text file's numbers as the same
+# 32-bit floats Assimp parses the text into: the same pieces, bit for bit.
+# (The GLB's asset header names its input file, and Assimp names an unnamed
+# material after its line in the file, "material<line>", which a binary file
+# does not have: those two differ.)
+python3 - <<'PY'
+import json, struct
+def glb(path):  # (the JSON without its asset header, the BIN chunk)
+    b = open(path, "rb").read()
+    n = struct.unpack("<I", b[12:16])[0]
+    j = json.loads(b[20:20 + n])
+    j.pop("asset")
+    for m in j.get("materials", []):
+        if m["name"].startswith("material"): m.pop("name")
+    return j, b[20 + n + 8:]
+ref = json.load(open("ball_x.json"))["pieces"]
+for label in ["x-bin", "x-bzip", "x-tzip"]:
+    same_pieces = json.load(open("ball_%s.json" % label))["pieces"] == ref
+    print(label, "pieces identical to the text .x's", same_pieces,
+          "GLB nodes, meshes, materials and buffer bytes identical", glb("ball_x.glb") == glb("ball_%s.glb" % label))
+PY
 assimp export icosphere.obj exported.fbx -ffbx >/dev/null 2>&1 || echo "assimp export -ffbx failed"
 fracture exported.fbx --pattern "$D/grid3.json" --impact 0,0,1 -o exported.glb --manifest exported.json -q 2>exported.txt
 rc=$?
@@ -39,7 +63,7 @@ python3 fbx_null_records.py exported.fbx ballbin.fbx || echo "fbx_null_records.p
 broken fbx-bin ballbin.fbx
 python3 - <<'PY'
 import json
-for label in ["x", "dae", "fbx", "3ds", "x-bin", "x-bzip", "fbx-bin"]:
+for label in ["x", "dae", "fbx", "3ds", "x-bin", "x-bzip", "x-tzip", "fbx-bin"]:
     j = json.load(open("ball_%s.json" % label))
     p = j["pieces"]
     vt = j["target"]["volume"]

@@ -3,7 +3,7 @@
 exporter writes it) in the two binary forms, token for token, so the
 geometry is exactly the text file's:
 
-  x_binary.py TEXT.x BINARY.x COMPRESSED.x
+  x_binary.py TEXT.x BINARY.x COMPRESSED.x [COMPRESSED_TEXT.x]
 
 BINARY.x is "xof 0303bin 0032": after the 16-byte header, 2-byte
 little-endian tokens. Templates keep their keywords, names, GUIDs and
@@ -22,6 +22,8 @@ compressed size counting the "CK" signature, "CK", and one raw deflate
 stream that uses the previous block's bytes as its dictionary. Assimp 5.2
 skips the DWORD and the first block's size WORD (6 bytes), then walks the
 blocks by the compressed-size WORD, so that WORD must count the signature.
+COMPRESSED_TEXT.x is "xof 0303tzip0032": the text file's body (after its
+16-byte header) compressed the same way.
 Standard library only."""
 import re
 import struct
@@ -126,10 +128,10 @@ def encode(text):
     return bytes(out)
 
 
-def compress(binary):
-    body = binary[16:]
-    out = bytearray(b"xof 0303bzip0032")
-    out.extend(struct.pack("<I", len(binary)))
+def compress(whole, header=b"xof 0303bzip0032"):
+    body = whole[16:]
+    out = bytearray(header)
+    out.extend(struct.pack("<I", len(whole)))
     previous = b""
     for at in range(0, len(body), 32768):
         chunk = body[at:at + 32768]
@@ -144,7 +146,7 @@ def compress(binary):
 
 
 def main():
-    if len(sys.argv) != 4:
+    if len(sys.argv) not in (4, 5):
         print(__doc__.strip(), file=sys.stderr)
         return 2
     with open(sys.argv[1]) as f:
@@ -157,6 +159,9 @@ def main():
         f.write(binary)
     with open(sys.argv[3], "wb") as f:
         f.write(compress(binary))
+    if len(sys.argv) == 5:
+        with open(sys.argv[4], "wb") as f:
+            f.write(compress(text.encode(), b"xof 0303tzip0032"))
     return 0
 
 
