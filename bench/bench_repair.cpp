@@ -108,17 +108,16 @@ void rule_table() {
   };
   std::vector<Case> cases;
   cases.push_back({"two overlapping cubes", fixtures::overlapping_cubes(), 2 - 0.5 * 0.7 * 0.8});
+  cases.push_back({"two boxes flush (coplanar faces)", fixtures::flush_boxes(), 1 + 0.5 * 0.6});
   cases.push_back({"blocky character (6 boxes)", blocky_character(), 0});
   cases.push_back({"limb character (9 parts, level 3)", fixtures::limb_character(3), 0});
   cases.push_back({"three blobs (level 4)", fixtures::blobs(4), 0});
   cases.push_back({"hollow ball, overlapped (level 3)", fixtures::hollow_ball_overlapped(3), 0});
-  cases[1].reference = union_volume(cases[1].mesh);
-  cases[2].reference = union_volume(cases[2].mesh);
-  cases[3].reference = union_volume(cases[3].mesh);
+  for (size_t k = 2; k <= 4; ++k) cases[k].reference = union_volume(cases[k].mesh);
   {
     // The two balls' union less the cavity (which neither touches).
     Mesh outer = fixtures::merged({fixtures::icosphere(3, 1.0), fixtures::icosphere(3, 0.5, {1.2, 0.05, -0.03})});
-    cases[4].reference = union_volume(outer) - signed_volume(fixtures::icosphere(3, 0.4, {0.02, -0.01, 0.03}));
+    cases[5].reference = union_volume(outer) - signed_volume(fixtures::icosphere(3, 0.4, {0.02, -0.01, 0.03}));
   }
   std::printf("\nself-intersection rules (FractureOptions::solid_rule): resolve = prepare + check + resolve, CPU ms "
               "(median of 3); then one fracture through the middle (3 x 3 grid from above)\n");

@@ -1069,7 +1069,12 @@ FractureResult fracture_resolving(const Source& src, const Pattern& pattern, con
     prepare = secs_since(t0);
   });
   if (!src.resolved || src.resolved->self_intersecting())
-    fail_input("", refused + ", and CGAL's autorefinement cannot resolve it");
+    fail_input("", refused + ", and " +
+                       (opt.solid_rule == SolidRule::Winding     ? std::string("the winding-number rule")
+                        : opt.solid_rule == SolidRule::OuterHull ? std::string("the outer hull")
+                        : opt.solid_rule == SolidRule::ComponentUnion ? std::string("the union of its parts")
+                                                                      : std::string("CGAL's autorefinement")) +
+                       " cannot resolve it");
   try {
     FractureResult r = fracture_once(*src.resolved, pattern, walls, pl, opt);
     r.stats.seconds_prepare += prepare;

@@ -18,9 +18,9 @@
 //    filled): the faces that bound the unbounded cell, as an outer hull
 //    (Attene 2014, "Direct repair of self-intersecting meshes") keeps;
 //  - ComponentUnion: CGAL's PMP::corefine_and_compute_union of the target's
-//    closed components one after another; only for parts that do not
-//    intersect themselves (the artists' case: limbs pushed into a body), and
-//    the reference the measurement compares the others with.
+//    closed components one after another; only for outward parts that do not
+//    intersect themselves (the artists' case: limbs pushed into a body; no
+//    cavities), and the reference the measurement compares the others with.
 // Each rule's new points are rounded to doubles; the result is welded by
 // position and its rounding twins snapped together (snap_close_points), and
 // the caller repairs and checks it again. Kept apart from split_cgal.cpp so
@@ -318,6 +318,16 @@ bool by_component_union(const GeoMesh& target, GeoMesh& out, std::vector<int>& s
     const uint32_t r = find(target.tris[t][0]);
     if (comps.find(r) == comps.end()) roots.push_back(r);
     comps[r].push_back(t);
+  }
+  // Each part must bound a volume outward: an inward shell (a cavity) is
+  // no operand of a union (CGAL would take it as a solid's complement).
+  for (uint32_t r : roots) {
+    double v = 0;
+    for (uint32_t t : comps[r]) {
+      const auto& tr = target.tris[t];
+      v += dot(target.points[tr[0]], cross(target.points[tr[1]], target.points[tr[2]]));
+    }
+    if (!(v > 0)) return false;
   }
   SM acc;
   for (size_t i = 0; i < roots.size(); ++i) {

@@ -6,6 +6,7 @@
 //    capsule arms and legs, sphere hands, each its own closed surface pushed
 //    into the next (unioned in the artist's eye, never merged);
 //  - intersecting blobs: three bumpy spheres overlapping one another;
+//  - two boxes flush on two planes (coplanar overlapping faces);
 //  - a hollow ball (an inward shell inside it) that another ball overlaps.
 // Every part alone is a clean closed surface; only the parts intersect.
 #pragma once
@@ -121,6 +122,10 @@ inline std::vector<Mesh> blob_parts(int level) {
           blob({0.38, 0.79, -0.31}, 0.6, 0.12, 2.3, level)};
 }
 inline Mesh blobs(int level) { return merged(blob_parts(level)); }
+
+// Two boxes flush on two planes (z = 0 and z = 1): the second's bottom and
+// top overlap the first's, coplanar: union 1 + 0.5 * 0.6 = 1.3.
+inline Mesh flush_boxes() { return merged({box({0, 0, 0}, {1, 1, 1}), box({0.5, 0.2, 0}, {1.5, 0.8, 1})}); }
 
 // A ball of radius 1 with a cavity of radius 0.4 (an inward shell about its
 // centre), overlapped by a ball of radius 0.5 at x = 1.2.

@@ -159,4 +159,6 @@ TEST(SelfxSolid, WindingKeepsACavityTheOuterHullFillsIt) {
   ASSERT_TRUE(resolve_self_intersections(welded(target), hull, src, SolidRule::OuterHull));
   EXPECT_NEAR(volume6(winding), balls - signed_volume(cavity), 1e-9);
   EXPECT_NEAR(volume6(hull), balls, 1e-9);
+  EXPECT_FALSE(resolve_self_intersections(welded(target), hull, src, SolidRule::ComponentUnion))
+      << "a cavity is no operand of a union";
 }
