@@ -350,14 +350,17 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
   // Outputs: pieces, then manifest, then picture; a later failure removes the earlier ones.
   std::vector<std::string> beside;  // texture copies the write made
   write_meshes(job.output, pieces_to_named_meshes(result), MeshWriteOptions{header, warn, &beside});  // texture warnings too
+  // Only what this run wrote goes: a manifest path that failed (a directory
+  // of that name, say) is the user's.
+  bool manifest_written = false;
   try {
-    if (!job.manifest.empty()) write_file_atomic(job.manifest, manifest_text);
+    if (!job.manifest.empty()) write_file_atomic(job.manifest, manifest_text), manifest_written = true;
     if (!job.debug_png.empty()) draw_pieces(result, first_pl, job.options.interior_material, job.debug_png);
   } catch (...) {
     std::error_code ec;
     fs::remove(job.output, ec);
     if (ext == "obj") fs::remove(fs::path(job.output).replace_extension(".mtl"), ec);
-    if (!job.manifest.empty()) fs::remove(job.manifest, ec);
+    if (manifest_written) fs::remove(job.manifest, ec);
     for (const std::string& f : beside) fs::remove(f, ec);
     throw;
   }

@@ -8,7 +8,8 @@
 # .mtl's references resolve from the output's folder to the same bytes; the
 # pieces' materials use the texture; the bytes repeat; a missing texture is a
 # warning and the output is written without it; an existing other file of the
-# same name is not overwritten.
+# same name is not overwritten; a later output that fails takes the pieces
+# and their copied textures with it.
 C=$SRC/tests/cli/fracture_textures
 P=$SRC/tests/cli/fracture_data/grid3.json
 python3 "$C/make_inputs.py" "$DATA/meshes/box.obj" || echo "make_inputs failed"
@@ -150,3 +151,13 @@ print("files in out/:", sorted(os.listdir("out")))
 print("files in emb_out/:", sorted(os.listdir("emb_out")))
 print("files in fbx_out/:", sorted(os.listdir("fbx_out")))
 PY
+# A later output that fails (the manifest's name is a folder): exit 4, one
+# error line, and nothing of the run is left, neither the pieces nor the
+# texture copied beside them (.gltf: checker.png; .obj: its .mtl and
+# photo.bmp); the folder that was in the way stays.
+for f in p.gltf:box b.obj:bmp; do
+  out=${f%%:*} in=${f##*:}
+  rm -rf fail && mkdir -p fail/m.json
+  fracture in/$in.obj --pattern "$P" --impact 0.1,0.4,0.05 -o fail/$out --manifest fail/m.json -q 2>fail.txt
+  echo "$out, the manifest fails: exit $?, error lines $(grep -c 'error:' fail.txt), left in fail/: $(ls fail | tr '\n' ' ')"
+done
