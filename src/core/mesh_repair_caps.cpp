@@ -83,10 +83,10 @@ bool orient2_zero(const Vec3& a, const Vec3& b, const Vec3& c, int u, int v) {
 
 bool exactly_collinear(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 n = cross(b - a, c - a);
-  // A clearly nonzero double cross product decides (its error is far below
-  // the products' size); near zero the exact test does.
-  const double scale = length(b - a) * length(c - a);
-  if (std::abs(n.x) + std::abs(n.y) + std::abs(n.z) > 1e-12 * scale) return false;
+  // A clearly nonzero double cross product decides: its rounding error is a
+  // few ulps of |b - a| |c - a|, far below 1e-12 of it (squared: no roots on
+  // the clean mesh's path); near zero the exact test does.
+  if (dot(n, n) > 1e-24 * (dot(b - a, b - a) * dot(c - a, c - a))) return false;
   return orient2_zero(a, b, c, 0, 1) && orient2_zero(a, b, c, 1, 2) && orient2_zero(a, b, c, 2, 0);
 }
 
