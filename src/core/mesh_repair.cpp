@@ -416,8 +416,8 @@ void repair_mesh(Mesh& mesh, const RepairOptions& opt, RepairReport& report) {
   size_t left = 0;
   const size_t caps = repair_detail::repair_zero_area(mesh, left);
   fix("zero_area", caps,
-      "repaired " + count_of(caps, "zero-area triangle", "zero-area triangles") +
-          " with three distinct corners on a line (the neighbour across its long edge split at its middle corner)");
+      "flipped away " + count_of(caps, "zero-area triangle", "zero-area triangles") +
+          " with three distinct corners on a line (its long edge flipped: the neighbour split at its middle corner)");
   fix("zero_area_kept", left,
       count_of(left, "zero-area triangle", "zero-area triangles") +
           " with three distinct corners kept (no edge flip keeps the surface a 2-manifold)");

@@ -86,3 +86,25 @@ PY
 node "$SRC/tests/gltf/validate.js" fin.glb
 fracture fin.obj --no-repair --pattern grid3.json --impact 0.5,0.5,1 -o refused.glb -q
 echo "broken component, --no-repair: exit $?"
+# The unit cube with a cap on its top: the diagonal (0,0,1)-(1,1,1) split at
+# its middle by one of its triangles, and a zero-area triangle on the three
+# points closing the gap. Repaired by flipping its long edge (a warning and a
+# zero_area entry), then cut into closed pieces of volume 1; without repair
+# the cap counts as a self-intersection and the target is refused.
+python3 - <<'PY'
+from unit_cube import V, F, write_obj
+F2 = [t for t in F if t != (4, 6, 7)] + [(4, 8, 7), (8, 6, 7), (4, 6, 8)]
+write_obj("cap.obj", V + [(0.5, 0.5, 1)], F2)
+PY
+fracture cap.obj --pattern grid3.json --impact 0.3,0.6,1 --spin 10 -o cap.glb --manifest cap.json 2>warn.txt
+echo "cap: exit $?"
+cat warn.txt
+python3 - <<'PY'
+import json
+j = json.load(open("cap.json"))
+t, p = j["target"], j["pieces"]
+print("repairs", [(r["kind"], r["count"]) for r in t["repairs"]], "pieces > 2", len(p) > 2,
+      "all closed", all(x["closed"] for x in p), "volume 1", abs(sum(x["volume"] for x in p) - 1) < 1e-12)
+PY
+python3 "$SRC/tests/gltf/closed_by_position.py" cap.glb
+fracture cap.obj --no-repair --pattern grid3.json --impact 0.3,0.6,1 -o refused.glb 2>&1 | head -1
