@@ -1,6 +1,6 @@
-// Internal to the fracture component: the one geometric kernel that needs CGAL
-// (src/fracture/split_cgal.cpp), behind plain types so only that file pays
-// CGAL's compile time. Positions only; attributes are the caller's business,
+// Internal to the fracture component: the geometric kernels that need CGAL
+// (src/fracture/split_cgal.cpp, resolve_solid.cpp), behind plain types so
+// only those files pay CGAL's compile time. Positions only; attributes are the caller's business,
 // recovered through `src` (which input triangle each output triangle lies in).
 #pragma once
 #include <array>
