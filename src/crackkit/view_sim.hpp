@@ -65,6 +65,7 @@ struct BodyInit {
   // margin grows them back to the piece); the Box's is inside it.
   double margin = 1e-3;
   double friction = 0.6, restitution = 0.2;
+  double rolling_friction = 0.02;    // m: resistance to rolling and spinning on a contact
   bool fixed = false;                // never moves (an anchored rest, a static target)
 };
 
@@ -125,6 +126,10 @@ class Simulation {
 struct PhysicalMaterial {
   std::string name = "default";
   double density = 1000, friction = 0.6, restitution = 0.2;
+  // Bullet's rolling and spinning friction (m): how far from the contact
+  // point a contact resists rolling and spinning, as a real contact patch
+  // does; without it curved shards rock on one point and piles never sleep.
+  double rolling_friction = 0.02;
 };
 const std::vector<PhysicalMaterial>& physical_materials();
 // By name; an unknown name (or "") gets "default".

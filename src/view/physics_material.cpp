@@ -2,15 +2,16 @@
 // data/materials/physics.json, compiled in so crackview needs no data folder
 // (tests/unit/view keeps the two identical). Densities are handbook values;
 // friction and restitution are typical dry-contact coefficients of each
-// material on a hard floor.
+// material on a hard floor; the rolling friction (2 cm) was chosen by
+// measurement (view_sim.hpp, PhysicalMaterial).
 #include "crackkit/view_sim.hpp"
 
 namespace crackkit::view {
 
 const std::vector<PhysicalMaterial>& physical_materials() {
   static const std::vector<PhysicalMaterial> all = {
-      {"default", 1000, 0.6, 0.2}, {"ceramic", 2400, 0.6, 0.25}, {"glass", 2500, 0.5, 0.3},
-      {"stone", 2600, 0.7, 0.15},  {"wood", 700, 0.5, 0.35},
+      {"default", 1000, 0.6, 0.2, 0.02}, {"ceramic", 2400, 0.6, 0.25, 0.02}, {"glass", 2500, 0.5, 0.3, 0.02},
+      {"stone", 2600, 0.7, 0.15, 0.02},  {"wood", 700, 0.5, 0.35, 0.02},
   };
   return all;
 }

@@ -291,6 +291,7 @@ std::vector<BodyInit> make_bodies(const SceneObject& obj, const SimSetup& setup)
     body = body_from_mesh(p.mesh, setup.material.density);
     body.friction = setup.material.friction;
     body.restitution = setup.material.restitution;
+    body.rolling_friction = setup.material.rolling_friction;
     body.fixed = !p.dynamic || (p.rest && setup.anchor_rest);
     body.velocity = p.velocity;
     body.angular_velocity = p.angular_velocity;

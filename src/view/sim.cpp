@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace crackkit::view {
 
@@ -283,7 +284,13 @@ struct Simulation::World {
     ci.m_restitution = btScalar(b.restitution);
     ci.m_linearSleepingThreshold = btScalar(p.sleep_linear);
     ci.m_angularSleepingThreshold = btScalar(p.sleep_angular);
-    ci.m_angularDamping = 0.05;  // air and rolling losses: a shard settles rather than spins on
+    ci.m_angularDamping = 0.05;  // air losses: a shard in flight spins down slowly
+    // A contact's own resistance to rolling and spinning (Bullet's rolling
+    // and spinning friction, metres): a curved shard rocks to a stop rather
+    // than forever on its one contact point (measured on plates grown at
+    // several impacts and forces: with none, piles never slept).
+    ci.m_rollingFriction = btScalar(b.rolling_friction);
+    ci.m_spinningFriction = btScalar(b.rolling_friction);
     auto body = std::make_unique<btRigidBody>(ci);
     body->setUserIndex(index);
     if (!b.fixed) {

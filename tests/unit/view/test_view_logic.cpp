@@ -276,7 +276,7 @@ TEST(ViewSim, PiecesCollideButNeighboursDoNotExplode) {
   b.velocity = {-1, 0, 0};
   sim.add_body(a);
   sim.add_body(b);
-  sim.advance(2.0);
+  sim.advance(1.2);  // they meet at 0.9 s (and, slow apart in no gravity, sleep 0.5 s later)
   EXPECT_LT(sim.state(0).v.x, 0);
   EXPECT_GT(sim.state(1).v.x, 0);
   EXPECT_LT(sim.state(0).x.x, sim.state(1).x.x);
@@ -363,6 +363,7 @@ TEST(ViewSim, PhysicalMaterialsAreTheBundledFile) {
     EXPECT_EQ(j["materials"][i]["density"].get<double>(), m.density);
     EXPECT_EQ(j["materials"][i]["friction"].get<double>(), m.friction);
     EXPECT_EQ(j["materials"][i]["restitution"].get<double>(), m.restitution);
+    EXPECT_EQ(j["materials"][i]["rolling_friction"].get<double>(), m.rolling_friction);
   }
   EXPECT_EQ(physical_material("glass").density, 2500);
   EXPECT_EQ(physical_material("unobtainium").name, "default");

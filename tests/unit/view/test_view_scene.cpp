@@ -194,7 +194,7 @@ double point_triangle_distance(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
 
 // The report's scene, as a user sees it after the crack: the bundled meshes
 // fractured from above, held a quarter of their size over the ground
-// (crackview's default --drop), simulated for 8 s. Every body is then at
+// (crackview's default --drop), simulated for 12 s. Every body is then at
 // rest; none is below the ground; none hangs unsupported (each touches the
 // ground or another body), the uncracked rest included; and the bodies
 // overlap by under 2% of their volume (sampled on a grid inside each).
@@ -217,7 +217,8 @@ TEST(ViewScene, FracturedBundledMeshesFallAndRest) {
     setup.material = physical_material("ceramic");
     Simulation sim;
     fill_simulation(sim, pieces, setup);
-    sim.advance(8.0);
+    // (The sphere's round rest rolls for a while against the rolling friction.)
+    sim.advance(12.0);
     EXPECT_EQ(sim.awake_count(), 0u);
     const double tol = 2e-3 * diag + 4e-3;  // Bullet's collision margins, and its resting contact slop
     std::vector<Mesh> world(sim.size());
