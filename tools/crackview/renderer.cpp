@@ -393,10 +393,20 @@ void Renderer::draw(const GpuMesh& m, const Mat4& model, float alpha, bool throu
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
   }
-  if (through) glDisable(GL_DEPTH_TEST);
+  if (through) {
+    // Seen through the object: one face of each closed surface's pair is
+    // enough (a cut wall is the cap of the pieces on both its sides), half
+    // the blended fragments.
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+  }
   glBindVertexArray(m.vao);
   glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
-  if (through) glEnable(GL_DEPTH_TEST);
+  if (through) {
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+  }
   if (alpha < 1) {
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);

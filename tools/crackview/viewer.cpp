@@ -321,7 +321,8 @@ void Viewer::render_scene(int vw, int vh) {
   if (gpu_lines_.vao) renderer_.draw_lines(gpu_lines_, Mat4::identity());
   if (!pieces && preview && show_pattern_ && gpu_preview_.vao) {
     // The cut inside the object, seen through it, and the cracks on its surface.
-    renderer_.draw(gpu_preview_, Mat4::identity(), 0.45f, /*through=*/true);
+    // (Each wall once, as its two caps would blend at 0.45: 1 - 0.55^2.)
+    renderer_.draw(gpu_preview_, Mat4::identity(), 0.7f, /*through=*/true);
     renderer_.draw_lines(gpu_preview_lines_, Mat4::identity());
   }
   if (!pieces && gpu_marker_.vao) renderer_.draw_lines(gpu_marker_, Mat4::identity(), true);
