@@ -32,6 +32,7 @@
 #include "crackkit/enclose.hpp"
 #include "crackkit/error.hpp"
 #include "crackkit/grow.hpp"
+#include "crackkit/grown.hpp"
 #include "crackkit/json.hpp"
 #include "crackkit/volumize.hpp"
 
@@ -83,17 +84,7 @@ LayersInput layer0(const GrowResult& r, const std::string& material) {
   in.crush_cj = r.crush.cj;
   in.crush_radius = r.crush.radius;
   EncloseLayer el;
-  for (const Crack& c : r.cracks) {
-    EncloseCrack ec;
-    ec.id = c.id;
-    ec.branch = c.branch;
-    ec.parent = c.parent;
-    for (const GridPt& p : c.path) ec.path.push_back({p.i, p.j});
-    ec.end = end_name(c.end);
-    ec.junction_crack = c.junction_crack;
-    ec.junction_node = c.junction_node;
-    el.cracks.push_back(std::move(ec));
-  }
+  el.cracks = enclose_cracks(r.cracks);
   in.layers.push_back(std::move(el));
   return in;
 }

@@ -26,6 +26,8 @@ struct GrowPatternOptions {
   uint64_t seed = 1;
 };
 
+// Grown cracks as crackenclose reads them (LAYERS.json's form).
+std::vector<EncloseCrack> enclose_cracks(const std::vector<Crack>& cracks);
 // cracklayer's result as crackenclose reads it from LAYERS.json (the grid
 // nodes, cracks and layers of the one model, handed on in memory).
 LayersInput layers_input(const LayerResult& layers, const GrowDoc& grow, double depth, const std::string& texture_name);

@@ -11,6 +11,22 @@
 
 namespace crackkit {
 
+std::vector<EncloseCrack> enclose_cracks(const std::vector<Crack>& cracks) {
+  std::vector<EncloseCrack> out;
+  for (const Crack& c : cracks) {
+    EncloseCrack ec;
+    ec.id = c.id;
+    ec.branch = c.branch;
+    ec.parent = c.parent;
+    for (const GridPt& p : c.path) ec.path.push_back({p.i, p.j});
+    ec.end = end_name(c.end);
+    ec.junction_crack = c.junction_crack;
+    ec.junction_node = c.junction_node;
+    out.push_back(std::move(ec));
+  }
+  return out;
+}
+
 LayersInput layers_input(const LayerResult& r, const GrowDoc& doc, double depth, const std::string& texture_name) {
   LayersInput in;
   in.w = doc.w;
@@ -32,17 +48,7 @@ LayersInput layers_input(const LayerResult& r, const GrowDoc& doc, double depth,
     el.index = L.index;
     el.depth = L.depth;
     el.mip = L.mip;
-    for (const Crack& c : L.cracks) {
-      EncloseCrack ec;
-      ec.id = c.id;
-      ec.branch = c.branch;
-      ec.parent = c.parent;
-      for (const GridPt& p : c.path) ec.path.push_back({p.i, p.j});
-      ec.end = end_name(c.end);
-      ec.junction_crack = c.junction_crack;
-      ec.junction_node = c.junction_node;
-      el.cracks.push_back(std::move(ec));
-    }
+    el.cracks = enclose_cracks(L.cracks);
     in.layers.push_back(std::move(el));
   }
   if (!in.layers.empty() && in.layers.back().depth > in.depth) in.depth = in.layers.back().depth;
