@@ -45,11 +45,11 @@ endif()
 
 # The installed package: a program outside the tree built against it by
 # find_package(crackkit) and by pkg-config breaks a mesh (tests/install/run.sh).
-# A sanitized libcrackkit needs its runtime in the program too.
-add_test(NAME install.package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-if(CRACKKIT_SANITIZE)
-  set_tests_properties(install.package PROPERTIES
-    ENVIRONMENT "CONSUMER_FLAGS=-fsanitize=${CRACKKIT_SANITIZE} -fno-sanitize=vptr")
+# Not in sanitized builds: they link the modules into the tools (src/
+# CMakeLists.txt, crackkit_module) for LeakSanitizer's sake, which is a
+# test build's layout, not an installable one.
+if(NOT CRACKKIT_SANITIZE)
+  add_test(NAME install.package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
 
 # JSON Schemas (docs/schemas/, tests/schemas/README.md). Every cli case hands

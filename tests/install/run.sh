@@ -39,9 +39,8 @@ grep -q 'share/crackkit/library/library.json' "$prefix/lib/cmake/crackkit/crackk
   { echo "crackkitConfig.cmake does not give crackkit_LIBRARY_JSON"; exit 1; }
 
 # 1. find_package(crackkit)
-# (CONSUMER_FLAGS: a sanitized build's library needs its runtime in the program.)
 cmake -S "$src/tests/install/consumer" -B "$work/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_PREFIX_PATH="$prefix" "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS:-}" >/dev/null
+  -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$work/consumer" >/dev/null
 "$work/consumer/break_mesh" "$lib" "$src/data/meshes/box.obj" "$work/cmake.glb"
 python3 "$src/tests/gltf/closed_by_position.py" "$work/cmake.glb" >/dev/null || { echo "cmake.glb: a piece is not closed by position"; exit 1; }
@@ -49,7 +48,7 @@ python3 "$src/tests/gltf/closed_by_position.py" "$work/cmake.glb" >/dev/null || 
 # 2. pkg-config
 flags=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs crackkit)
 # shellcheck disable=SC2086
-g++ -O1 ${CONSUMER_FLAGS:-} "$src/tests/install/consumer/main.cpp" -o "$work/break_mesh_pc" $flags -Wl,-rpath,"$prefix/lib"
+g++ -O1 "$src/tests/install/consumer/main.cpp" -o "$work/break_mesh_pc" $flags -Wl,-rpath,"$prefix/lib"
 "$work/break_mesh_pc" "$lib" "$src/data/meshes/box.obj" "$work/pc.glb"
 cmp "$work/cmake.glb" "$work/pc.glb" || { echo "the two builds broke the box differently"; exit 1; }
 echo "install: ok"
