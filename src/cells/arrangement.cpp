@@ -168,4 +168,31 @@ bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
                             Ki::Segment_2(Ki::Point_2(c.x, c.y), Ki::Point_2(d.x, d.y)));
 }
 
+bool edges_conflict(Vec2 a, Vec2 b, Vec2 u, Vec2 w) {
+  if (!segments_intersect(a, b, u, w)) return false;
+  auto same = [](Vec2 p, Vec2 q) { return p.x == q.x && p.y == q.y; };
+  auto sgn = [](double v) { return (v > 0) - (v < 0); };
+  const bool u_end = same(u, a) || same(u, b), w_end = same(w, a) || same(w, b);
+  if (u_end && w_end) return true;  // the same segment
+  if (!u_end && !w_end) return true;
+  const Vec2 s = u_end ? u : w, o = u_end ? w : u, t = same(s, a) ? b : a;
+  // Two segments from one point meet elsewhere only when collinear and
+  // pointing the same way (coordinate signs are exact on doubles).
+  if (orientation(s, t, o) != 0) return false;
+  return sgn(o.x - s.x) == sgn(t.x - s.x) && sgn(o.y - s.y) == sgn(t.y - s.y);
+}
+
+int winding(const Vec2* loop, size_t n, Vec2 q) {
+  int wn = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const Vec2 u = loop[k], w = loop[k + 1 == n ? 0 : k + 1];
+    if (u.y <= q.y) {
+      if (w.y > q.y && orientation(u, w, q) > 0) ++wn;
+    } else if (w.y <= q.y && orientation(u, w, q) < 0) {
+      --wn;
+    }
+  }
+  return wn;
+}
+
 }  // namespace crackkit::cells

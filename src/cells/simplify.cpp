@@ -48,37 +48,6 @@ bool same(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](Vec2 p, Vec2 q) { return same(p, q); });
 }
 
-int sgn(double v) { return (v > 0) - (v < 0); }
-
-// Does edge uw get in the way of shortcut ab? Any common point counts except
-// a shared end point where the two only meet there.
-bool conflicts(Vec2 a, Vec2 b, Vec2 u, Vec2 w) {
-  if (!cells::segments_intersect(a, b, u, w)) return false;
-  const bool u_end = same(u, a) || same(u, b), w_end = same(w, a) || same(w, b);
-  if (u_end && w_end) return true;  // the same segment
-  if (!u_end && !w_end) return true;
-  const Vec2 s = u_end ? u : w, o = u_end ? w : u, t = same(s, a) ? b : a;
-  // Two segments from one point meet elsewhere only when collinear and
-  // pointing the same way (coordinate signs are exact on doubles).
-  if (cells::orientation(s, t, o) != 0) return false;
-  return sgn(o.x - s.x) == sgn(t.x - s.x) && sgn(o.y - s.y) == sgn(t.y - s.y);
-}
-
-// Winding number of the closed loop (pts[i..j], back to pts[i]) around q
-// (Sunday's crossing rule, exact orientation).
-int winding(const std::vector<Vec2>& pts, size_t i, size_t j, Vec2 q) {
-  int wn = 0;
-  for (size_t k = i; k <= j; ++k) {
-    const Vec2 u = pts[k], w = k == j ? pts[i] : pts[k + 1];
-    if (u.y <= q.y) {
-      if (w.y > q.y && cells::orientation(u, w, q) > 0) ++wn;
-    } else if (w.y <= q.y && cells::orientation(u, w, q) < 0) {
-      --wn;
-    }
-  }
-  return wn;
-}
-
 double seg_distance(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a, ap = p - a;
   const double l2 = dot(ab, ab);
@@ -181,7 +150,7 @@ class Simplifier {
     sb.add(a), sb.add(b);
     for (size_t k = i; k <= j; ++k) lb.add(P[k]);
     auto vertex_inside = [&](Vec2 q) {
-      return lb.holds(q) && !same(q, a) && !same(q, b) && winding(P, i, j, q) != 0;
+      return lb.holds(q) && !same(q, a) && !same(q, b) && cells::winding(P.data() + i, j - i + 1, q) != 0;
     };
     // The chain itself, as it stands outside the range.
     size_t prev = SIZE_MAX;
@@ -190,7 +159,7 @@ class Simplifier {
       if (prev != SIZE_MAX && !(prev == i && k == j)) {
         Box eb;
         eb.add(P[prev]), eb.add(P[k]);
-        if (eb.meets(sb) && conflicts(a, b, P[prev], P[k])) return false;
+        if (eb.meets(sb) && cells::edges_conflict(a, b, P[prev], P[k])) return false;
       }
       if (k != i && k != j && vertex_inside(P[k])) return false;
       prev = k;
@@ -203,7 +172,7 @@ class Simplifier {
         for (size_t k = 0; k + 1 < Q.size(); ++k) {
           Box eb;
           eb.add(Q[k]), eb.add(Q[k + 1]);
-          if (eb.meets(sb) && conflicts(a, b, Q[k], Q[k + 1])) return false;
+          if (eb.meets(sb) && cells::edges_conflict(a, b, Q[k], Q[k + 1])) return false;
         }
         for (Vec2 q : Q)
           if (vertex_inside(q)) return false;

@@ -6,6 +6,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "crackkit/vec.hpp"
@@ -64,6 +65,12 @@ double exact_loops_area(const std::vector<std::vector<Vec2>>& loops);
 int orientation(Vec2 a, Vec2 b, Vec2 c);
 // Exact: do closed segments ab and cd have any point in common?
 bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
+// Does edge uw get in the way of edge ab of the same planar graph? Any common
+// point counts except a shared end point where the two only meet there.
+bool edges_conflict(Vec2 a, Vec2 b, Vec2 u, Vec2 w);
+// Winding number of the closed loop loop[0..n) around q (Sunday's crossing
+// rule, exact orientation).
+int winding(const Vec2* loop, size_t n, Vec2 q);
 
 // Constrained Delaunay triangulation (CGAL) of a polygon with holes: loops[0]
 // is the outer boundary, the others holes (any orientation); ids[k][i] names
@@ -78,5 +85,10 @@ std::vector<std::array<int, 3>> triangulate_polygon(const std::vector<std::vecto
 // (CGAL Polygon_mesh_processing, src/cells/selfx.cpp)?
 bool volume_self_intersects(const std::vector<Vec3>& vertices, const std::vector<std::array<uint32_t, 3>>& tris,
                             size_t first, size_t count);
+// The pairs of its triangles (indices into tris, sorted) that intersect
+// other than at a shared edge or vertex.
+std::vector<std::pair<size_t, size_t>> volume_self_intersections(const std::vector<Vec3>& vertices,
+                                                                 const std::vector<std::array<uint32_t, 3>>& tris,
+                                                                 size_t first, size_t count);
 
 }  // namespace crackkit::cells
