@@ -68,7 +68,10 @@ LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straig
   }
   const size_t nv = levels.size();
   if (nv < 2) fail_input(file, "the slab has no thickness (depth 0)");
-  for (const Level& l : levels) out.level_z.push_back(l.z);
+  for (const Level& l : levels) {
+    out.level_z.push_back(l.z);
+    out.level_layer.push_back(l.layer);
+  }
 
   // Vertices of every chain at every level: the level's layer's own points,
   // nothing resampled (a point added at another layer's parameter would be
@@ -110,6 +113,7 @@ LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straig
   // next points have the same parameter (always, when the two levels are the
   // same layer) the quad is split along its shorter diagonal.
   std::vector<std::vector<std::array<uint32_t, 3>>> wall(nc);
+  std::vector<std::vector<uint32_t>> wall_level(nc);  // each wall triangle's level pair
   std::vector<char> used(nc, 0);  // chains on some cell's ring (dangling ones have no wall)
   for (size_t c = 0; c < nc; ++c) {
     for (size_t l = 0; l + 1 < nv; ++l) {
@@ -126,6 +130,7 @@ LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straig
             const uint32_t a0 = A[i], a1 = A[i + 1], b0 = B[j], b1 = B[j + 1];
             double d1 = length(out.vertices[a1] - out.vertices[b0]);
             double d2 = length(out.vertices[a0] - out.vertices[b1]);
+            wall_level[c].insert(wall_level[c].end(), 2, static_cast<uint32_t>(l));
             if (d1 < d2) {
               wall[c].push_back({a0, a1, b0});
               wall[c].push_back({a1, b1, b0});
@@ -138,6 +143,7 @@ LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straig
           }
           along_a = tA[i + 1] < tB[j + 1];
         }
+        wall_level[c].push_back(static_cast<uint32_t>(l));
         if (along_a) {
           wall[c].push_back({A[i], A[i + 1], B[j]});
           ++i;
@@ -165,11 +171,14 @@ LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straig
     std::vector<const CellRing*> rings{&cell.outer};
     for (const CellRing& h : cell.holes) rings.push_back(&h);
     for (const CellRing* r : rings)
-      for (const ChainSide& s : r->sides)
+      for (const ChainSide& s : r->sides) {
         for (const auto& t : wall[s.chain]) {
           if (s.dir > 0) out.triangles.push_back(t);
           else out.triangles.push_back({t[0], t[2], t[1]});
         }
+        out.triangle_chain.insert(out.triangle_chain.end(), wall[s.chain].size(), static_cast<int32_t>(s.chain));
+        out.triangle_level.insert(out.triangle_level.end(), wall_level[s.chain].begin(), wall_level[s.chain].end());
+      }
     out.wall_triangles += out.triangles.size() - v.first;
     for (size_t l : {size_t{0}, nv - 1}) {
       std::vector<std::vector<Vec2>> loops;
@@ -207,6 +216,8 @@ LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straig
       }
       if (l == 0) v.top_area = area;
       out.cap_triangles += tris.size();
+      out.triangle_chain.insert(out.triangle_chain.end(), tris.size(), -1);
+      out.triangle_level.insert(out.triangle_level.end(), tris.size(), static_cast<uint32_t>(l));
     }
     v.count = out.triangles.size() - v.first;
     // Volume and centroid by the divergence theorem, about a point of the
@@ -424,16 +435,13 @@ MeshedPattern mesh_pattern(const CellsDoc& d, const std::string& file, const Mes
     MeshedPattern b;
     CellsDoc s = d;
     b.simp = simplify_chains(s, tol);
-    b.lp = loft_cells(s, file, o.walls == "straight");
     b.walls = o.walls == "straight" ? "straight" : "loft";
     b.lofted_layers = o.walls == "straight" ? 1 : s.layers.size();
-    if (o.walls == "auto" && b.lp.level_z.size() > 2) {
-      auto first_crossing = [](const LoftedPattern& p) {
-        for (const auto& v : p.volumes)
-          if (cells::volume_self_intersects(p.vertices, p.triangles, v.first, v.count)) return v.id;
-        return -1;
-      };
-      int crossed = first_crossing(b.lp);
+    if (o.walls == "auto" && s.layers.size() > 1) {
+      FullDepthLoft full = loft_full_depth(s, file);
+      b.lp = std::move(full.lp);
+      b.routes_kept = full.kept;
+      const int crossed = full.crossed;
       if (crossed >= 0) {
         // Keep as much of the 3D pattern as stays valid: loft through the
         // first k layers only (the k-th extended straight to the slab's
@@ -444,9 +452,10 @@ MeshedPattern mesh_pattern(const CellsDoc& d, const std::string& file, const Mes
         for (size_t k = s.layers.size() - 1; k >= 2; --k) {
           CellsDoc part = s;
           part.layers.resize(k);
-          LoftedPattern q = loft_cells(part, file);
-          if (first_crossing(q) < 0) {
-            b.lp = std::move(q);
+          FullDepthLoft q = loft_full_depth(part, file);
+          if (q.crossed < 0) {
+            b.lp = std::move(q.lp);
+            b.routes_kept = full.kept + q.kept;
             b.lofted_layers = k;
             break;
           }
@@ -454,6 +463,7 @@ MeshedPattern mesh_pattern(const CellsDoc& d, const std::string& file, const Mes
         if (b.lofted_layers == 1) {
           b.lp = loft_cells(s, file, true);
           b.walls = "straight";
+          b.routes_kept = 0;
         }
         std::string what = b.lofted_layers == 1
                                ? "writing straight walls from layer " + std::to_string(s.layers.front().index)
@@ -462,43 +472,49 @@ MeshedPattern mesh_pattern(const CellsDoc& d, const std::string& file, const Mes
         b.warning = "lofted volume " + std::to_string(crossed) +
                     " intersects itself (its layers' cracks move past each other); " + what;
       }
+    } else {
+      b.lp = loft_cells(s, file, o.walls == "straight");
     }
     return b;
   };
   MeshedPattern best = build(o.simplify);
-  // The wall budget: a pattern with many short chains (glassy textures) can
+  // The wall budget counts each wall triangle once, however many volumes
+  // share it: what the fracture's one pass cuts the target against (the
+  // OBJ, which writes every volume whole, has shared walls twice).
+  // A pattern with many short chains (glassy textures) can
   // stay over it at the asked tolerance; coarser tolerances are tried, up to
   // 4 times the asked one, and the first pattern within budget (else the
   // leanest) is kept. PATTERN.json records the tolerance used.
   const double max_tol = o.simplify * 4;
-  for (double tol = o.simplify; o.wall_budget > 0 && o.simplify > 0 && best.lp.wall_triangles > o.wall_budget &&
+  for (double tol = o.simplify; o.wall_budget > 0 && o.simplify > 0 && best.lp.unique_wall_triangles > o.wall_budget &&
                                 tol < max_tol;) {
     tol = std::min(tol * 1.25, max_tol);
     MeshedPattern b = build(tol);
-    if (b.lp.wall_triangles < best.lp.wall_triangles) best = std::move(b);
+    if (b.lp.unique_wall_triangles < best.lp.unique_wall_triangles) best = std::move(b);
   }
   // Still over budget at the coarsest tolerance: the pattern has so many
   // cells that its chains are single segments already, and every lofted
   // layer adds a band of wall triangles. The deepest layers (the coarsest
   // detail) go first, until the pattern fits; PATTERN.json says why.
-  if (o.wall_budget > 0 && best.lp.wall_triangles > o.wall_budget && best.walls == "loft" && best.lofted_layers > 1) {
+  if (o.wall_budget > 0 && best.lp.unique_wall_triangles > o.wall_budget && best.walls == "loft" && best.lofted_layers > 1) {
     CellsDoc s = d;
     simplify_chains(s, best.simp.tolerance);
     const size_t had = best.lofted_layers;
-    for (size_t k = had - 1; k >= 1 && best.lp.wall_triangles > o.wall_budget; --k) {
+    for (size_t k = had - 1; k >= 1 && best.lp.unique_wall_triangles > o.wall_budget; --k) {
       LoftedPattern q;
+      size_t kept = 0;
       if (k == 1) {
         q = loft_cells(s, file, true);
       } else {
         CellsDoc part = s;
         part.layers.resize(k);
-        q = loft_cells(part, file);
-        bool crossed = false;
-        for (const auto& v : q.volumes)
-          crossed = crossed || cells::volume_self_intersects(q.vertices, q.triangles, v.first, v.count);
-        if (crossed) continue;
+        FullDepthLoft full = loft_full_depth(part, file);
+        if (full.crossed >= 0) continue;
+        q = std::move(full.lp);
+        kept = full.kept;
       }
       best.lp = std::move(q);
+      best.routes_kept = kept;
       best.lofted_layers = k;
       if (k == 1) best.walls = "straight";
       best.reason = "over the wall budget of " + std::to_string(o.wall_budget) + " triangles when lofted through " +
@@ -507,10 +523,10 @@ MeshedPattern mesh_pattern(const CellsDoc& d, const std::string& file, const Mes
                                            : "; lofting through the first " + std::to_string(k) + " layers only");
     }
   }
-  if (o.wall_budget > 0 && best.lp.wall_triangles > o.wall_budget) {
+  if (o.wall_budget > 0 && best.lp.unique_wall_triangles > o.wall_budget) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "%zu wall triangles, over the budget of %zu even at tolerance %g",
-                  best.lp.wall_triangles, o.wall_budget, best.simp.tolerance);
+    std::snprintf(buf, sizeof buf, "%zu distinct wall triangles, over the budget of %zu even at tolerance %g",
+                  best.lp.unique_wall_triangles, o.wall_budget, best.simp.tolerance);
     best.budget_warning = buf;
   }
   return best;
@@ -630,6 +646,7 @@ void run_crackmesh(const MeshOptions& o) {
   pj["walls"] = walls;
   pj["walls_asked"] = o.walls;
   pj["walls_layers"] = static_cast<int>(lofted_layers);
+  if (walls == "loft" && o.walls == "auto") pj["walls_routes_kept"] = static_cast<long long>(best.routes_kept);
   if (!reason.empty()) pj["walls_reason"] = reason;
   pj["simplify"] = {{"tolerance", simp.tolerance},
                     {"tolerance_asked", o.simplify},

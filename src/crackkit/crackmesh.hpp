@@ -33,6 +33,11 @@ struct LoftedPattern {
   };
   std::vector<Volume> volumes;
   std::vector<double> level_z;  // z of each ring level lofted through (surface first)
+  std::vector<size_t> level_layer;  // the layer whose chains each level shows
+  // Where each triangle came from: its chain (-1: an end cap) and, for a
+  // wall, its level pair l (between level_z[l] and level_z[l + 1]).
+  std::vector<int32_t> triangle_chain;
+  std::vector<uint32_t> triangle_level;
   double scale = 1;             // pattern units per grid unit (1 / (W - 1))
   // Triangles in the OBJ: walls (counted in every volume that uses them, as
   // the OBJ writes them), caps; and walls counted once however many volumes
@@ -54,6 +59,18 @@ Vec2 to_pattern_xy(const CellsDoc& d, Vec2 grid);
 // (prisms: never self-intersecting; see docs/crackmesh.md on lofted walls).
 LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straight = false);
 
+// Lofts every cell through every layer, and where a lofted volume intersects
+// itself, keeps each chain whose wall takes part at its route one layer up in
+// the deeper layer of the crossing (a vertical wall between the two), when
+// that keeps the deeper layer's cells (src/cells/full_depth.cpp); repeated
+// until no volume crosses itself or no such swap is left. d's layers change.
+struct FullDepthLoft {
+  LoftedPattern lp;
+  size_t kept = 0;   // chain layers given the route of the layer above
+  int crossed = -1;  // a volume that still intersects itself, -1 when none
+};
+FullDepthLoft loft_full_depth(CellsDoc& d, const std::string& file);
+
 inline constexpr double kDefaultSimplify = 1.5;
 inline constexpr size_t kDefaultWallBudget = 1500;
 
@@ -72,6 +89,7 @@ struct MeshedPattern {
   LoftedPattern lp;
   std::string walls;            // "loft" or "straight"
   size_t lofted_layers = 1;     // layers the walls loft through
+  size_t routes_kept = 0;       // chain layers lofted straight down from the layer above (FullDepthLoft::kept)
   std::string reason;           // why fewer than all ("" when all)
   std::string warning;          // the same for a user (the tool prints it)
   std::string budget_warning;   // "" or: still over the wall budget at the coarsest tolerance

@@ -14,8 +14,9 @@ int main(int argc, char** argv) {
   app.add_option("--json", o.json, "PATTERN.json side file (default: the OBJ's name with .json)");
   app.add_option("--walls", o.walls,
                  "loft: walls run through every layer's cells; straight: layer 0's cells extruded through the slab "
-                 "(prisms, never self-intersecting); auto: loft unless a lofted volume intersects itself, then "
-                 "straight (with a warning)")
+                 "(prisms, never self-intersecting); auto: loft, and where two walls of a volume cross between two layers "
+                 "the chains that made them keep the route of the layer above; where that cannot help, loft fewer "
+                 "layers or straight (with a warning)")
       ->check(CLI::IsMember({"auto", "loft", "straight"}))
       ->capture_default_str();
   app.add_option("--simplify", o.simplify,
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   app.add_option("--wall-budget", o.wall_budget,
-                 "Most wall triangles a pattern may have: over it, tolerances up to 4x --simplify are tried and the "
+                 "Most distinct wall triangles a pattern may have (a wall two volumes share counts once): over it, tolerances up to 4x --simplify are tried and the "
                  "first pattern within budget is written; 0 = no budget")
       ->capture_default_str();
   app.add_flag("--library", o.library, "Write library.json (crackkit.library) over the PATTERN.json files given");

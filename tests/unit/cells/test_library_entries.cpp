@@ -52,7 +52,7 @@ std::string grow_and_layer(const std::string& texture, const std::string& materi
   return lay.string();
 }
 
-int g_fallbacks = 0, g_entries = 0, g_straight = 0, g_pinches = 0;
+int g_fallbacks = 0, g_entries = 0, g_straight = 0, g_full_depth = 0, g_pinches = 0;
 
 struct Entry {
   std::string texture, material;
@@ -102,17 +102,47 @@ void check_entry(const Entry& e, int* vertical) {
   LoftedPattern lp = loft_cells(d, "cells.json");
   auto s = cells_check::loft_valid(lp, what);
   // Lofted walls can cross where a layer's cracks move past each other;
-  // crackmesh --walls auto then writes straight walls, which never do.
+  // crackmesh --walls auto then keeps the crossing chains at the route of the
+  // layer above (loft_full_depth): the layers must stay planar with the same
+  // cells, each changed chain must be its route one layer up, and no volume
+  // may cross itself. Where that cannot help, straight walls never cross.
   int crossing = 0;
   for (const auto& v : lp.volumes) crossing += cells::volume_self_intersects(lp.vertices, lp.triangles, v.first, v.count);
   if (crossing > 0) {
-    ++g_straight;
-    LoftedPattern st = loft_cells(d, "cells.json", true);
-    auto ss = cells_check::loft_valid(st, what + " straight");
-    for (const auto& v : st.volumes)
-      EXPECT_FALSE(cells::volume_self_intersects(st.vertices, st.triangles, v.first, v.count)) << what << " straight";
-    const double enclosed0 = d.layers[0].enclosed_area * st.scale * st.scale;
-    EXPECT_NEAR(ss.total, enclosed0 * d.depth, 1e-9 * ss.total) << what << " straight";
+    CellsDoc kept = d;
+    FullDepthLoft full = loft_full_depth(kept, "cells.json");
+    if (full.crossed < 0) {
+      ++g_full_depth;
+      EXPECT_GT(full.kept, 0u) << what;
+      cells_check::chains_planar(kept, what + " routes kept");
+      cells_check::cells_tile(kept, what + " routes kept");
+      cells_check::rings_simple(kept, what + " routes kept");
+      size_t changed = 0;
+      for (size_t l = 1; l < d.layers.size(); ++l)
+        for (size_t c = 0; c < d.chains.size(); ++c)
+          if (!(kept.layers[l].chain_points[c] == d.layers[l].chain_points[c])) {
+            ++changed;
+            bool from_above = false;
+            for (size_t m = 0; m < l; ++m) from_above |= kept.layers[l].chain_points[c] == d.layers[m].chain_points[c];
+            EXPECT_TRUE(from_above) << what << ": chain " << c << " layer " << l
+                                    << " changed to something else than a route above";
+          }
+      EXPECT_GT(changed, 0u) << what;
+      EXPECT_LE(changed, full.kept) << what;  // a chain layer can be given a route twice
+      auto fs = cells_check::loft_valid(full.lp, what + " routes kept");
+      for (const auto& v : full.lp.volumes)
+        EXPECT_FALSE(cells::volume_self_intersects(full.lp.vertices, full.lp.triangles, v.first, v.count))
+            << what << " routes kept: volume " << v.id;
+      EXPECT_GT(fs.total, 0) << what;
+    } else {
+      ++g_straight;
+      LoftedPattern st = loft_cells(d, "cells.json", true);
+      auto ss = cells_check::loft_valid(st, what + " straight");
+      for (const auto& v : st.volumes)
+        EXPECT_FALSE(cells::volume_self_intersects(st.vertices, st.triangles, v.first, v.count)) << what << " straight";
+      const double enclosed0 = d.layers[0].enclosed_area * st.scale * st.scale;
+      EXPECT_NEAR(ss.total, enclosed0 * d.depth, 1e-9 * ss.total) << what << " straight";
+    }
   }
   EXPECT_GT(d.cells.size(), mode == EncloseMode::Rect ? 0u : 1u) << what;
   if (cells_check::outer_walls_vertical(d)) {
@@ -143,8 +173,9 @@ TEST(LibraryEntries, EveryTextureClockwise) {
       check_entry({t, "glass", uv[0], uv[1], EncloseMode::Clockwise}, &vertical);
       ++n;
     }
-  std::printf("%d of %d entries have vertical outer walls, %d fell back to extend, %d to straight walls, %d pinches resolved\n",
-              vertical, n, g_fallbacks, g_straight, g_pinches);
+  std::printf("%d of %d entries have vertical outer walls, %d fell back to extend, %d lofted every layer by keeping "
+              "crossing chains at the route above, %d to straight walls, %d pinches resolved\n",
+              vertical, n, g_fallbacks, g_full_depth, g_straight, g_pinches);
   EXPECT_LE(g_fallbacks * 8, n);  // clockwise gives up on few entries
 }
 
@@ -173,8 +204,10 @@ TEST(LibraryEntries, RectExtendAndOneLayer) {
 
 // The library `make lib` ships, built here by its own rules (mk/library.mk,
 // debug pictures off): every entry is a valid pattern whose walls are within
-// crackmesh's default wall budget (stats.wall_triangles, as the OBJ has them),
-// crackgen's entries too.
+// crackmesh's default wall budget (stats.wall_triangles_unique: each wall
+// once, as the fracture cuts them), crackgen's entries too; and at least 95%
+// of crackmesh's entries loft through every layer (issue 17), each other one
+// saying why.
 TEST(LibraryEntries, ShippedLibraryIsLean) {
   fs::path out = scratch() / "shipped";
   std::string cmd = "make --no-print-directory -s -j2 -C " + std::string(CRACKKIT_SOURCE_DIR) +
@@ -184,11 +217,12 @@ TEST(LibraryEntries, ShippedLibraryIsLean) {
   Library lib = read_library((out / "lib" / "library.json").string());
   ASSERT_GE(lib.entries.size(), 75u);
   std::vector<long long> walls;
-  int generated = 0;
+  int generated = 0, lofted = 0, full_depth = 0;
   for (const LibraryEntry& e : lib.entries) {
     Json j = parse_json(read_file(e.pattern), e.pattern);
     const long long w = j["stats"]["wall_triangles"].get<long long>();
-    EXPECT_LE(w, static_cast<long long>(kDefaultWallBudget)) << e.pattern;
+    const long long unique = j["stats"]["wall_triangles_unique"].get<long long>();
+    EXPECT_LE(unique, static_cast<long long>(kDefaultWallBudget)) << e.pattern;
     // Layer k is routed on mip level k at most, and simplified at 2^k times the tolerance
     // (crackmesh's entries; crackgen's, LIB_GEN, simplify no grid paths).
     const std::string generator = j["generator"].get<std::string>();
@@ -198,15 +232,20 @@ TEST(LibraryEntries, ShippedLibraryIsLean) {
       const double deepest = std::ldexp(1.0, static_cast<int>(j["layer_depths"].size()) - 1);
       EXPECT_LE(j["simplify"]["max_deviation"].get<double>(), j["simplify"]["tolerance"].get<double>() * deepest)
           << e.pattern;
+      ++lofted;
+      if (j["walls"] == "loft" && j["walls_layers"].get<size_t>() == j["layer_depths"].size()) ++full_depth;
+      else EXPECT_TRUE(j.contains("walls_reason")) << e.pattern;
     }
-    walls.push_back(w);
+    walls.push_back(unique);
     Pattern p = read_pattern(e.pattern);
     EXPECT_EQ(p.wall_triangles, w) << e.pattern;
     for (const PatternVolume& v : p.volumes) EXPECT_TRUE(is_closed_manifold(v.mesh)) << e.pattern << " volume " << v.id;
   }
   EXPECT_EQ(generated, 3) << "crackgen's entries (mk/library.mk LIB_GEN)";
+  EXPECT_GE(full_depth * 100, lofted * 95) << full_depth << " of " << lofted << " entries loft through every layer";
+  std::printf("%d of %d crackmesh entries loft through every layer\n", full_depth, lofted);
   std::sort(walls.begin(), walls.end());
-  std::printf("%zu entries: wall triangles min %lld, median %lld, max %lld\n", walls.size(), walls.front(),
+  std::printf("%zu entries: distinct wall triangles min %lld, median %lld, max %lld\n", walls.size(), walls.front(),
               walls[walls.size() / 2], walls.back());
   fs::remove_all(out);
 }
