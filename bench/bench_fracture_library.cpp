@@ -781,9 +781,13 @@ int main(int argc, char** argv) {
     for (const LibraryEntry& le : lib.entries) {
       try {
         Json j = parse_json(read_file(le.pattern), le.pattern);
-        if (j.contains("stats") && j["stats"].contains("wall_triangles")) {
+        // The budget's measure: each wall once, as the fracture cuts it
+        // (stats.wall_triangles counts a shared wall in both volumes).
+        const char* key = j.contains("stats") && j["stats"].contains("wall_triangles_unique") ? "wall_triangles_unique"
+                                                                                              : "wall_triangles";
+        if (j.contains("stats") && j["stats"].contains(key)) {
           ++known;
-          long w = j["stats"]["wall_triangles"].get<long>();
+          long w = j["stats"][key].get<long>();
           if (w > most) most = w, who = fs::path(le.pattern).parent_path().lexically_relative(fs::path(lib_path).parent_path()).generic_string();
         }
       } catch (const std::exception&) {
@@ -791,7 +795,7 @@ int main(int argc, char** argv) {
     }
     Worst w;
     w.any = true, w.failed = known < lib.entries.size(), w.v = static_cast<double>(most);
-    targets.push_back({"[part 1] wall triangles of every shipped pattern (PATTERN.json stats.wall_triangles of " +
+    targets.push_back({"[part 1] distinct wall triangles of every shipped pattern (PATTERN.json stats.wall_triangles_unique of " +
                            std::to_string(known) + " of " + std::to_string(lib.entries.size()) + " entries; most: " + who + ")",
                        most >= 0 ? std::to_string(most) : "-", "<= 1500", verdict_of(w, most <= 1500)});
     Worst p = worst_over("plate", [](const Result& r) { return r.out_tris / std::max(r.tris, 1.0); });
