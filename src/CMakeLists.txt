@@ -101,7 +101,7 @@ target_include_directories(crackkit INTERFACE $<INSTALL_INTERFACE:include>)
 target_compile_features(crackkit INTERFACE cxx_std_20)
 # The public API and every header it includes (docs/api.md); the install
 # test compiles a program against exactly these.
-set(CRACKKIT_PUBLIC_HEADERS crackkit bvh error fracture geometry impact json mesh pattern repair vec)
+set(CRACKKIT_PUBLIC_HEADERS crackkit bvh error fracture geometry hold impact json mesh pattern physical_material repair vec)
 foreach(h ${CRACKKIT_PUBLIC_HEADERS})
   install(FILES crackkit/${h}.hpp DESTINATION include/crackkit)
 endforeach()

@@ -22,8 +22,10 @@
 #pragma once
 #include "crackkit/error.hpp"
 #include "crackkit/fracture.hpp"
+#include "crackkit/hold.hpp"
 #include "crackkit/impact.hpp"
 #include "crackkit/mesh.hpp"
 #include "crackkit/pattern.hpp"
+#include "crackkit/physical_material.hpp"
 #include "crackkit/repair.hpp"
 #include "crackkit/version.hpp"

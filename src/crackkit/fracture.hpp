@@ -207,8 +207,9 @@ struct Piece {
 
 // Two pieces that share an interface (cap faces on the same wall).
 struct Adjacency {
-  int a = 0, b = 0;   // piece ids, a < b
-  double area = 0;    // shared interface area
+  int a = 0, b = 0;     // piece ids, a < b
+  double area = 0;      // shared interface area
+  bool bonded = false;  // a crack that holds (crackkit/hold.hpp): the two still stick together
 };
 
 struct FractureStats {
@@ -237,6 +238,7 @@ struct FractureResult {
   bool closed_target = false;
   bool pattern_missed = false;  // no volume touches the target: one piece, the target unchanged
   bool resolved_self_intersections = false;  // the target self-intersected: cut as the solid it bounds
+  bool held = false;  // cracked by a hit too weak to break it: every piece at rest, every interface bonded
   std::vector<std::string> warnings;  // for stderr (e.g. "pattern misses the target")
   FractureStats stats;
 };
@@ -333,6 +335,12 @@ struct FractureJob {
   std::optional<std::array<double, 6>> ray;  // origin + direction: the first impact
   std::optional<Vec3> direction;
   FractureOptions options;
+  // Each impact's force, in order (the ray first): empty, options.force for
+  // every one; one value, that for every one.
+  std::vector<double> forces;
+  // A hit under this force cracks the target without breaking it apart
+  // (crackkit/hold.hpp); default the pattern's material's (physics.json).
+  std::optional<double> break_force;
   bool repair = true;                 // repair_mesh on the target first (--no-repair: refuse what needs it)
   RepairOptions repair_options;
   std::string output, manifest, debug_png;
@@ -347,6 +355,11 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
 
 // The manifest document (crackkit.pieces, docs/format-pieces.md).
 Json pieces_manifest(const FractureResult& r, const Json& parameters);
+
+// The velocity a hit placed at `pl` gives piece p: away from the impact,
+// proportional to the force, falling off over the pattern's size
+// (docs/fracture.md); zero for a piece no pattern volume made.
+Vec3 piece_velocity(const Piece& p, const Placement& pl);
 
 // Pieces as the writer wants them: re-centred at the centroid, extras filled.
 std::vector<NamedMesh> pieces_to_named_meshes(const FractureResult& r);

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "crackkit/mesh.hpp"
+#include "crackkit/physical_material.hpp"
 #include "crackkit/view_math.hpp"
 
 namespace crackkit::view {
@@ -118,22 +119,7 @@ class Simulation {
   long steps_ = 0;
 };
 
-// What a piece is made of, for the dynamics (kg/m^3; Coulomb friction and
-// restitution against the ground, which leaves the piece's own: Bullet
-// multiplies the two bodies' coefficients). The bundled
-// data/materials/physics.json, compiled in (a unit test keeps the two
-// identical), by crack material name.
-struct PhysicalMaterial {
-  std::string name = "default";
-  double density = 1000, friction = 0.6, restitution = 0.2;
-  // Bullet's rolling and spinning friction (m): how far from the contact
-  // point a contact resists rolling and spinning, as a real contact patch
-  // does; without it curved shards rock on one point and piles never sleep.
-  double rolling_friction = 0.02;
-};
-const std::vector<PhysicalMaterial>& physical_materials();
-// By name; an unknown name (or "") gets "default".
-const PhysicalMaterial& physical_material(const std::string& name);
+// What a piece is made of: PhysicalMaterial (crackkit/physical_material.hpp).
 
 // Mass properties of a mesh: volume, centre of mass and inertia tensor about
 // it (density 1), from the divergence theorem over its triangles (Mirtich,

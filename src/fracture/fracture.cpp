@@ -658,13 +658,17 @@ CapMatch match_caps(const std::vector<Work>& ws) {
   return cm;
 }
 
-Vec3 velocity_of(const Piece& p, const Placement& pl) {
+}  // namespace
+
+Vec3 piece_velocity(const Piece& p, const Placement& pl) {
   if (p.source_volume < 0) return {};
   Vec3 d = p.centroid - pl.origin;
   double r = length(d);
   Vec3 dir = r > 0 ? d / r : pl.direction;
   return dir * (pl.force * pl.scale_xy * std::exp(-r / pl.scale_xy));
 }
+
+namespace {
 
 // Builds pieces from the split parts, merges small ones, fills the result.
 FractureResult assemble(const std::vector<SplitPart>& parts, const Source& src, const Placement& pl,
@@ -785,7 +789,7 @@ FractureResult assemble(const std::vector<SplitPart>& parts, const Source& src, 
   for (size_t i = 0; i < ws.size(); ++i) {
     Piece& p = ws[i].piece;
     p.id = static_cast<int>(i);
-    p.velocity = velocity_of(p, pl);
+    p.velocity = piece_velocity(p, pl);
     r.stats.output_triangles += p.mesh.triangles.size();
     r.pieces.push_back(std::move(p));
   }

@@ -10,8 +10,10 @@
 #include "crackkit/error.hpp"
 #include "crackkit/files.hpp"
 #include "crackkit/fracture.hpp"
+#include "crackkit/hold.hpp"
 #include "crackkit/impact.hpp"
 #include "crackkit/image.hpp"
+#include "crackkit/physical_material.hpp"
 #include "crackkit/version.hpp"
 
 namespace fs = std::filesystem;
@@ -167,8 +169,10 @@ Json pieces_manifest(const FractureResult& r, const Json& parameters) {
   }
   j["pieces"] = pieces;
   Json adj = Json::array();
-  for (const Adjacency& a : r.adjacency) adj.push_back(Json{{"a", a.a}, {"b", a.b}, {"area", a.area}});
+  for (const Adjacency& a : r.adjacency)
+    adj.push_back(Json{{"a", a.a}, {"b", a.b}, {"area", a.area}, {"bonded", a.bonded}});
   j["adjacency"] = adj;
+  j["held"] = r.held;
   j["totals"] = Json{{"pieces", r.pieces.size()}, {"volume", vsum}, {"area", asum}, {"closed_target", r.closed_target}};
   return j;
 }
@@ -179,6 +183,11 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
     fail_usage("give exactly one of --library, --pattern and --grow");
   if (!job.grow.empty() && !job.grow_pattern) fail_usage("--grow: no pattern grower");
   if (job.impacts.empty() && !job.ray) fail_usage("give at least one --impact X,Y,Z or a --ray");
+  const size_t n_impacts = job.impacts.size() + (job.ray ? 1 : 0);
+  if (job.forces.size() > 1 && job.forces.size() != n_impacts)
+    fail_usage("--force: give one force for every impact or one per impact (" + std::to_string(n_impacts) +
+               " impacts, " + std::to_string(job.forces.size()) + " forces)");
+  if (job.break_force && !(*job.break_force >= 0)) fail_usage("--break-force: must be a number >= 0");
   std::string ext = extension_lower(job.output);
   if (ext != "glb" && ext != "gltf" && ext != "obj")
     fail_usage("-o " + job.output + ": the pieces file must end in .glb, .gltf or .obj");
@@ -264,6 +273,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
       req = Json{{"point", vec(asked[i].second)}};
     }
     FractureOptions opt = job.options;
+    if (!job.forces.empty()) opt.force = job.forces.size() == 1 ? job.forces[0] : job.forces[i];
     opt.texture = tex;
     opt.resolve_self_intersections = opt.resolve_self_intersections && job.repair;
     opt.keep_broken_components = opt.keep_broken_components && job.repair;
@@ -288,6 +298,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
                    {"material", e.material},
                    {"impact_uv", Json::array({e.impact.x, e.impact.y})}};
     }
+    const bool held_before = result.held;
     if (i == 0) {
       first_pl = pl;
       try {
@@ -307,6 +318,12 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
         throw;
       }
     }
+    // A hit under the material's breaking force cracks without breaking
+    // apart; one at or over it breaks every bond a weaker hit left.
+    const double break_force = job.break_force ? *job.break_force : physical_material(pat.material).break_force;
+    const bool holds = hit_holds(opt.force, break_force);
+    if (holds) hold_pieces(result);
+    else if (held_before) release_pieces(result, pl);
     for (const std::string& w : result.warnings) warn(w);
     result.warnings.clear();
     Json imp{{"index", i},
@@ -324,6 +341,9 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
              {"scale_z", pl.scale_z},
              {"axis_x", vec(pl.axis_x)},
              {"axis_y", vec(pl.axis_y)},
+             {"force", opt.force},
+             {"break_force", break_force},
+             {"held", holds},
              {"pieces_after", result.pieces.size()}};
     if (job.grow_pattern) {
       imp["grown"] = job.grow_parameters;
@@ -334,7 +354,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
   }
 
   const std::string holder = job.manifest.empty() ? job.output : job.manifest;
-  Json params{{"force", job.options.force},
+  Json params{{"force", job.forces.empty() ? job.options.force : job.forces[0]},
               {"seed", job.options.seed},
               {"spin_deg", job.options.spin_deg ? Json(*job.options.spin_deg) : Json(nullptr)},
               {"density", job.options.density},
@@ -343,6 +363,8 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
               {"texture", tex},
               {"material", job.options.material},
               {"direction", job.direction ? vec(*job.direction) : Json(nullptr)}};
+  if (job.forces.size() > 1) params["forces"] = job.forces;
+  if (job.break_force) params["break_force"] = *job.break_force;
   Json manifest = pieces_manifest(result, params);
   manifest["inputs"] = Json{{"target", Json{{"file", relative_to(job.target, holder)}, {"sha256", target_sha256.get()}}},
                             {!job.library.empty() ? "library" : !job.pattern.empty() ? "pattern" : "grow",

@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   crackkit::FractureOptions& o = job.options;
   std::vector<std::string> impacts;
   std::string ray, direction, spin;
-  double force = 1;
+  std::vector<double> forces;
+  double break_force = -1;
   app.add_option("TARGET", job.target, "Mesh to break: OBJ, OFF, PLY, STL, glTF or GLB (repaired first: --no-repair)")->required();
   auto* lib = app.add_option("--library", job.library, "crackkit.library JSON: the pattern is chosen per impact");
   auto* pat = app.add_option("--pattern", job.pattern, "crackkit.pattern JSON: use this pattern");
@@ -36,10 +37,14 @@ int main(int argc, char** argv) {
   app.add_option("--impact", impacts, "Impact X,Y,Z, snapped to the nearest surface point (repeatable: applied in turn)");
   app.add_option("--ray", ray, "OX,OY,OZ,DX,DY,DZ: the impact is the ray's first hit (applied before the --impacts)");
   app.add_option("--direction", direction, "DX,DY,DZ impact direction (default: the inward surface normal at the hit)");
-  auto* fo = app.add_option("--force", force,
+  auto* fo = app.add_option("--force", forces,
                             "Force relative to the target: 1 sizes the pattern to the target; width ~ sqrt(F), "
-                            "depth and piece speed ~ F")
+                            "depth and piece speed ~ F (default 1; repeatable: one per impact, in order, the --ray first)")
                  ->check(CLI::Range(1e-3, 1e3));
+  app.add_option("--break-force", break_force,
+                 "A hit under this force cracks the target and leaves its pieces bonded, at rest (default: the "
+                 "pattern material's, data/materials/physics.json; 0: every hit breaks)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--texture", o.texture, "Library texture to use (default: the target material's texture, else any)");
   app.add_option("--material", o.material, "Library material to use (default: any); with --grow the crack material (default glass)");
   app.add_option("--spin", spin, "Pattern spin about the direction, degrees, -360 to 360 (default: drawn from --seed)");
@@ -70,9 +75,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   (void)fo;
   return tool.run(argc, argv, [&] {
-    if (!app.count("--force")) force = 1;
+    if (forces.empty()) forces = {1.0};
+    const double force = forces[0];
     job.repair = !no_repair;
     o.force = force;
+    if (forces.size() > 1) job.forces = forces;
+    if (app.count("--break-force")) job.break_force = break_force;
     if (!spin.empty()) {
       double d = crackkit::parse_number_list(spin, 1, "--spin")[0];
       if (!(d >= -360 && d <= 360)) crackkit::fail_usage("--spin: " + spin + " is not in -360 to 360");
@@ -95,10 +103,11 @@ int main(int argc, char** argv) {
       grow_opt.material = o.material.empty() ? "glass" : o.material;
       grow_opt.force = force;
       auto grower = std::make_shared<std::optional<crackkit::PatternGrower>>();
-      job.grow_pattern = [grower, grow_opt, seed = o.seed, path = job.grow](crackkit::Vec2 uv, size_t impact) {
+      job.grow_pattern = [grower, grow_opt, forces, seed = o.seed, path = job.grow](crackkit::Vec2 uv, size_t impact) {
         if (!*grower) grower->emplace(path);
         crackkit::GrowPatternOptions g = grow_opt;
         g.seed = seed + impact;
+        if (forces.size() > 1 && impact < forces.size()) g.force = forces[impact];
         return (*grower)->grow(uv, g);
       };
       job.grow_parameters = {{"grid", grow_opt.grid}, {"layers", grow_opt.layers}, {"material", grow_opt.material},

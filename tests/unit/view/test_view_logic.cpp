@@ -364,6 +364,7 @@ TEST(ViewSim, PhysicalMaterialsAreTheBundledFile) {
     EXPECT_EQ(j["materials"][i]["friction"].get<double>(), m.friction);
     EXPECT_EQ(j["materials"][i]["restitution"].get<double>(), m.restitution);
     EXPECT_EQ(j["materials"][i]["rolling_friction"].get<double>(), m.rolling_friction);
+    EXPECT_EQ(j["materials"][i]["break_force"].get<double>(), m.break_force);
   }
   EXPECT_EQ(physical_material("glass").density, 2500);
   EXPECT_EQ(physical_material("unobtainium").name, "default");
