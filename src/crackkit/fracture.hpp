@@ -329,7 +329,10 @@ struct FractureJob {
   // (`grow_pattern`, the tool's crackkit::PatternGrower, given the impact's
   // (u, v) and index), `grow_parameters` going into the manifest.
   std::string grow;
-  std::function<Pattern(Vec2 uv, size_t impact)> grow_pattern;
+  // `impact_radius`: the crushed zone's radius as a fraction of the
+  // pattern's width (0: a point impact).
+  std::function<Pattern(Vec2 uv, size_t impact, double impact_radius)> grow_pattern;
+  double impact_radius = 0;           // world units: an area impact (needs grow_pattern)
   Json grow_parameters;
   std::vector<Vec3> impacts;          // at least one unless ray
   std::optional<std::array<double, 6>> ray;  // origin + direction: the first impact
@@ -360,6 +363,10 @@ Json pieces_manifest(const FractureResult& r, const Json& parameters);
 // proportional to the force, falling off over the pattern's size
 // (docs/fracture.md); zero for a piece no pattern volume made.
 Vec3 piece_velocity(const Piece& p, const Placement& pl);
+
+// World units per pattern unit across the pattern (place_pattern's
+// scale_xy) for a target of bounds `b` hit with `force`.
+double pattern_width(const Bounds& b, double force);
 
 // Pieces as the writer wants them: re-centred at the centroid, extras filled.
 std::vector<NamedMesh> pieces_to_named_meshes(const FractureResult& r);

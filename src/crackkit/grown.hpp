@@ -22,7 +22,8 @@ struct GrowPatternOptions {
   double depth = 0.1;              // slab depth, pattern units (as the library)
   std::string material = "glass";  // a bundled crack material (data/materials) or a material file
   double force = 1;
-  double impact_radius = 0;        // fraction of the grid's width: a crushed zone (0: a point)
+  double impact_radius = 0;        // fraction of the grid's width: a crushed zone (0: a point); at most
+                                   // a quarter, and shrunk to end 3 nodes inside the grid
   uint64_t seed = 1;
 };
 

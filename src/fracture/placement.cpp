@@ -194,7 +194,7 @@ Placement place(TargetBounds target_bounds, RayFn ray, const Pattern& pattern, c
   if (!(D > 0)) fail_input("", "the target is degenerate (zero size)");
   if (!(D < 1e100) || !std::isfinite(length(b.hi - b.lo)))
     fail_input("", "the target's coordinates are too large (extent above 1e100): areas and volumes would overflow");
-  pl.scale_xy = 0.6 * D * std::sqrt(opt.force);
+  pl.scale_xy = pattern_width(b, opt.force);
   // Thickness at the hit along the direction: the next surface the ray meets.
   double thick = 0;
   {
@@ -226,6 +226,8 @@ Placement place(TargetBounds target_bounds, RayFn ray, const Pattern& pattern, c
 }
 
 }  // namespace
+
+double pattern_width(const Bounds& b, double force) { return 0.6 * max_extent(b) * std::sqrt(force); }
 
 Placement place_pattern(const Mesh& target, const Pattern& pattern, const SurfaceHit& hit,
                         std::optional<Vec3> direction, const FractureOptions& opt, const Bounds* reference_bounds) {

@@ -188,6 +188,11 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
     fail_usage("--force: give one force for every impact or one per impact (" + std::to_string(n_impacts) +
                " impacts, " + std::to_string(job.forces.size()) + " forces)");
   if (job.break_force && !(*job.break_force >= 0)) fail_usage("--break-force: must be a number >= 0");
+  if (!(job.impact_radius >= 0) || !std::isfinite(job.impact_radius))
+    fail_usage("--impact-radius: must be a number >= 0");
+  if (job.impact_radius > 0 && job.grow.empty())
+    fail_usage("--impact-radius needs --grow: the library's patterns are grown for a point impact, an area "
+               "impact's crushed zone is grown for the hit");
   std::string ext = extension_lower(job.output);
   if (ext != "glb" && ext != "gltf" && ext != "obj")
     fail_usage("-o " + job.output + ": the pieces file must end in .glb, .gltf or .obj");
@@ -282,7 +287,8 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
     if (job.grow_pattern) {
       // Grown for this impact: where it lands on the strength texture, with the job's force.
       pattern_key = "grown for impact " + std::to_string(i);
-      patterns.put(pattern_key, job.grow_pattern(surface_uv(queries, hit), i), false);
+      const double radius = job.impact_radius / pattern_width(ref, opt.force);  // of the pattern's width
+      patterns.put(pattern_key, job.grow_pattern(surface_uv(queries, hit), i, radius), false);
     }
     const ResolvedImpact impact = resolve_impact(queries, hit, job.library.empty() ? nullptr : &lib, pattern_key,
                                                  patterns, false, job.direction, opt, &ref);
@@ -349,6 +355,7 @@ void run_fracture(const FractureJob& job, const std::function<void(const std::st
       imp["grown"] = job.grow_parameters;
       imp["grown"]["volumes"] = pat.volumes.size();
       imp["grown"]["mode"] = pat.mode;
+      imp["grown"]["impact_radius"] = job.impact_radius;
     }
     impacts.push_back(imp);
   }

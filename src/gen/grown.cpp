@@ -73,7 +73,14 @@ Pattern PatternGrower::grow(Vec2 uv, const GrowPatternOptions& o) const {
   GrowSetup s;
   s.impact.i = std::clamp(static_cast<int>(std::lround(std::clamp(uv.x, 0.0, 1.0) * (n - 1))), 1, n - 2);
   s.impact.j = std::clamp(static_cast<int>(std::lround(std::clamp(uv.y, 0.0, 1.0) * (n - 1))), 1, n - 2);
-  s.radius = o.impact_radius * (n - 1);
+  if (!(o.impact_radius >= 0) || !std::isfinite(o.impact_radius))
+    fail_usage("the impact radius must be a number >= 0 (a fraction of the grid's width)");
+  // An area impact's crushed disc (crackgrow's --impact-radius) at most a
+  // quarter of the grid, and shrunk to end 3 nodes inside it: crackgrow
+  // refuses a disc that does not fit, but here the point is where a hit
+  // landed, and the chain must not fail for it.
+  const int room = std::min({s.impact.i, s.impact.j, n - 1 - s.impact.i, n - 1 - s.impact.j}) - 3;
+  s.radius = std::clamp(o.impact_radius * (n - 1), 0.0, std::max(0.0, std::min(room * 1.0, 0.25 * (n - 1))));
   s.force = o.force;
   s.seed = o.seed;
   const StrengthGrid level0 = sample_grid(mips_[0], n, n);

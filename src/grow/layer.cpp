@@ -47,10 +47,13 @@ class Router {
     corridor_.assign(n, 0);
     dist_.assign(n, 0);
     from_.assign(n, 0);
+    // The crushed disc's rim (crackenclose) runs through the roots' start
+    // nodes, R + 0.5 to R + 1.5 out, and points at R: a re-routed edge keeps
+    // R + 2 away (but at its own ends), where no grid step can cross the rim.
     if (crush.on)
       for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i)
-          if (std::hypot(i - crush.ci, j - crush.cj) < crush.radius + 0.5) blocked_[static_cast<size_t>(j) * w + i] = 1;
+          if (std::hypot(i - crush.ci, j - crush.cj) < crush.radius + 2.0) blocked_[static_cast<size_t>(j) * w + i] = 1;
     const double grain = m.grain_angle * M_PI / 180.0;
     for (int d = 0; d < 8; ++d) {
       double a = std::atan2(DY[d], DX[d]) - grain;

@@ -36,6 +36,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--impact", impacts, "Impact X,Y,Z, snapped to the nearest surface point (repeatable: applied in turn)");
   app.add_option("--ray", ray, "OX,OY,OZ,DX,DY,DZ: the impact is the ray's first hit (applied before the --impacts)");
+  app.add_option("--impact-radius", job.impact_radius,
+                 "--grow: an area impact of this radius (world units), grown as a crushed zone (crackgrow's "
+                 "--impact-radius; at most a quarter of the pattern's width)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--direction", direction, "DX,DY,DZ impact direction (default: the inward surface normal at the hit)");
   auto* fo = app.add_option("--force", forces,
                             "Force relative to the target: 1 sizes the pattern to the target; width ~ sqrt(F), "
@@ -103,9 +107,11 @@ int main(int argc, char** argv) {
       grow_opt.material = o.material.empty() ? "glass" : o.material;
       grow_opt.force = force;
       auto grower = std::make_shared<std::optional<crackkit::PatternGrower>>();
-      job.grow_pattern = [grower, grow_opt, forces, seed = o.seed, path = job.grow](crackkit::Vec2 uv, size_t impact) {
+      job.grow_pattern = [grower, grow_opt, forces, seed = o.seed, path = job.grow](crackkit::Vec2 uv, size_t impact,
+                                                                                    double impact_radius) {
         if (!*grower) grower->emplace(path);
         crackkit::GrowPatternOptions g = grow_opt;
+        g.impact_radius = impact_radius;
         g.seed = seed + impact;
         if (forces.size() > 1 && impact < forces.size()) g.force = forces[impact];
         return (*grower)->grow(uv, g);
