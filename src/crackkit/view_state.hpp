@@ -64,12 +64,27 @@ class ViewState {
   // Error. Needs a preview with a pattern (can_crack()).
   struct Cracked {
     size_t pieces = 0;
+    bool held = false;       // under the breaking force: the pieces bonded, at rest (held())
     double fracture_ms = 0;  // 0 when the preview's fracture was used
     std::vector<std::string> warnings;
   };
   bool can_crack() const;
   Cracked crack(const FractureOptions& fo);
   const SceneObject* pieces() const { return pieces_.get(); }
+
+  // Cracks that hold (crackkit/hold.hpp): a Crack under the pattern
+  // material's breaking force leaves the pieces bonded and at rest in the
+  // object's place, the cracks drawn on it (held_cracks: the preview's lines
+  // of every such Crack). The object can be hit again (place_impact, crack):
+  // the pieces are fractured again (fracture_again) and, at or over the
+  // breaking force, every bond breaks and they move. Reset forgets them.
+  bool held() const { return held_.has_value(); }
+  const std::vector<SceneLine>& held_cracks() const { return held_lines_; }
+  // An area impact of this radius (world units; 0: a point), grown as a
+  // crushed zone: with a grower only (the library's patterns are grown for
+  // point impacts).
+  void set_impact_radius(double r) { impact_radius_ = r; }
+  double impact_radius() const { return impact_radius_; }
 
   // The whole object back (after Crack), or a pieces file back at t = 0.
   void reset();
@@ -94,6 +109,7 @@ class ViewState {
 
  private:
   struct Ready;
+  void forget_held();
   ViewSettings settings_;
   const Library* library_;
   const PatternGrower* grower_;
@@ -106,6 +122,11 @@ class ViewState {
   std::unique_ptr<SceneObject> pieces_;
   SimulationThread physics_;
   bool animating_ = false, paused_ = false;
+  bool preview_holds_ = false;           // the preview's hit is under the breaking force
+  std::optional<FractureResult> held_;   // the pieces a held Crack left
+  std::vector<SceneLine> held_lines_;
+  int held_hits_ = 0;
+  double impact_radius_ = 0;
   double speed_ = 1, target_ = 0;
 };
 

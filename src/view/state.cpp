@@ -5,6 +5,8 @@
 #include <chrono>
 
 #include "crackkit/error.hpp"
+#include "crackkit/hold.hpp"
+#include "crackkit/physical_material.hpp"
 
 namespace crackkit::view {
 namespace {
@@ -30,6 +32,7 @@ void ViewState::show(const SceneObject* obj) {
   session_.reset();
   preview_.reset();
   pieces_.reset();
+  forget_held();
   animating_ = false;
   physics_.sim().clear();
   target_ = 0;
@@ -60,9 +63,22 @@ const CrackSession::Preview& ViewState::place_impact(const SurfaceHit& hit, cons
     GrowPatternOptions g = grow_;
     g.force = fo.force;
     g.seed = fo.seed;
+    // An area impact: its radius over the pattern's width, as placed.
+    if (impact_radius_ > 0) g.impact_radius = impact_radius_ / pattern_width(obj_->bounds(), fo.force);
     preview_ = s->preview(*grower_, hit, g, fo);
   } else {
     preview_ = s->preview(*library_, hit, fo);
+  }
+  // Under the material's breaking force the Crack holds (crackkit/hold.hpp);
+  // on pieces a held Crack left, the hit fractures them again and, at or
+  // over it, breaks every bond.
+  preview_holds_ = hit_holds(fo.force, physical_material(preview_->material).break_force);
+  if (preview_->result && (held_ || preview_holds_)) {
+    FractureResult r = held_ ? fracture_again(*held_, *preview_->pattern, preview_->placement, fo, held_hits_)
+                             : *preview_->result;
+    if (preview_holds_) hold_pieces(r);
+    else release_pieces(r, preview_->placement);
+    preview_->result = std::make_shared<const FractureResult>(std::move(r));
   }
   preview_ms_ = now_ms() - t0;
   if (preview_->result) {
@@ -80,7 +96,13 @@ const CrackSession::Preview& ViewState::place_impact(const SurfaceHit& hit, cons
   return *preview_;
 }
 
-bool ViewState::can_crack() const { return obj_ && !pieces_ && preview_ && preview_->pattern; }
+bool ViewState::can_crack() const { return obj_ && (!pieces_ || held_) && preview_ && preview_->pattern; }
+
+void ViewState::forget_held() {
+  held_.reset();
+  held_lines_.clear();
+  held_hits_ = 0;
+}
 
 ViewState::Cracked ViewState::crack(const FractureOptions& fo) {
   if (!can_crack()) throw Error(Exit::BadInput, obj_ ? obj_->path : "", "place the impact on a target first");
@@ -103,12 +125,24 @@ ViewState::Cracked ViewState::crack(const FractureOptions& fo) {
     fill_simulation(physics_.sim(), *pieces_, setup);
   }
   target_ = 0;
-  animating_ = true;
   paused_ = false;
+  if (preview_holds_) {
+    // Bonded and at rest: the pieces stay where the object was, its cracks
+    // drawn on it, until a Crack at or over the breaking force.
+    held_ = *preview_->result;
+    held_lines_.insert(held_lines_.end(), preview_->cut_lines.begin(), preview_->cut_lines.end());
+    ++held_hits_;
+    animating_ = false;
+  } else {
+    forget_held();
+    animating_ = true;
+  }
+  out.held = preview_holds_;
   return out;
 }
 
 void ViewState::reset() {
+  forget_held();
   if (pieces_) {
     pieces_.reset();
     physics_.sim().clear();

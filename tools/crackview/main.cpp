@@ -35,6 +35,11 @@ int main(int argc, char** argv) {
   app.add_option("--force", o.force, "Impact force (fracture: 1 = sized to the target)")
       ->check(CLI::Range(0.01, 100.0))
       ->capture_default_str();
+  app.add_option("--impact-radius", o.impact_radius,
+                 "With --grow: an area impact of this radius (world units), grown as a crushed zone (the panel's "
+                 "impact radius)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_flag("--crack", o.crack, "Fracture at --impact before the first frame (needs --library or --grow)");
   app.add_option("--time", o.time, "Advance the simulation by T seconds (fixed 1/240 s steps) before rendering")
       ->check(CLI::Range(0.0, 600.0))

@@ -249,7 +249,7 @@ void Viewer::set_impact(const SurfaceHit& hit) {
 }
 
 void Viewer::refresh_preview() {
-  if (state_->preview() && !state_->pieces()) set_impact(state_->preview()->hit);
+  if (state_->preview() && (!state_->pieces() || state_->held())) set_impact(state_->preview()->hit);
 }
 
 void Viewer::do_crack() {
@@ -270,12 +270,16 @@ void Viewer::do_crack() {
   }
   for (const auto& w : c.warnings) tool_.warn(w);
   upload_pieces();
+  gpu_held_lines_.destroy();
+  if (c.held) gpu_held_lines_ = upload_lines(state_->held_cracks());
   last_crack_ms_ = (now_s() - t0) * 1000.0;
   last_fracture_ms_ = c.fracture_ms;  // 0: paid at the preview
   const std::string took = " (fracture " + std::to_string(int(c.fracture_ms)) + " ms)";
   if (headless_ && !opt_.bench) tool_.info(std::to_string(c.pieces) + " pieces" + took);
   // No timing in a screenshot: its bytes must not change from run to run.
-  report(std::to_string(c.pieces) + " pieces" + (headless_ && !opt_.bench ? "" : took), false);
+  report(std::to_string(c.pieces) + " pieces" + (c.held ? ", held: cracked, still in one piece (a harder hit breaks it)" : "") +
+             (headless_ && !opt_.bench ? "" : took),
+         false);
 }
 
 
@@ -290,6 +294,7 @@ void Viewer::report_box_bodies() {
 void Viewer::reset() {
   const bool cracked = state_->pieces() != nullptr;
   state_->reset();
+  gpu_held_lines_.destroy();
   if (cracked) batch_.destroy();
 }
 
@@ -319,13 +324,16 @@ void Viewer::render_scene(int vw, int vh) {
     }
   }
   if (gpu_lines_.vao) renderer_.draw_lines(gpu_lines_, Mat4::identity());
-  if (!pieces && preview && show_pattern_ && gpu_preview_.vao) {
+  // A Crack that held: the pieces at rest in the object's place, its cracks on them.
+  const bool held = state_->held();
+  if (held && gpu_held_lines_.vao) renderer_.draw_lines(gpu_held_lines_, Mat4::identity());
+  if ((!pieces || held) && preview && show_pattern_ && gpu_preview_.vao) {
     // The cut inside the object, seen through it, and the cracks on its surface.
     // (Each wall once, as its two caps would blend at 0.45: 1 - 0.55^2.)
     renderer_.draw(gpu_preview_, Mat4::identity(), 0.7f, /*through=*/true);
     renderer_.draw_lines(gpu_preview_lines_, Mat4::identity());
   }
-  if (!pieces && gpu_marker_.vao) renderer_.draw_lines(gpu_marker_, Mat4::identity(), true);
+  if ((!pieces || held) && gpu_marker_.vao) renderer_.draw_lines(gpu_marker_, Mat4::identity(), true);
 }
 
 void Viewer::one_frame(bool headless) {

@@ -23,6 +23,7 @@ struct Options {
   std::string impact;   // "X,Y,Z"
   std::string click;    // "PX,PY": as if clicked there (pixels from the top-left)
   double force = 1.0;
+  double impact_radius = 0;  // world units: an area impact (with --grow)
   bool crack = false;
   double time = 0.0;
   bool wireframe = false;

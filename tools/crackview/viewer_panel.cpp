@@ -65,7 +65,17 @@ void Viewer::draw_ui(int w, int h) {
     ImGui::Text("library: %s", library_ ? (std::to_string(library_->entries.size()) + " entries").c_str()
                                         : (opt_.library.empty() ? "none (--library)" : "error"));
     if (ImGui::SliderFloat("force", &force_, 0.1f, 5.0f, "%.2f")) refresh_preview();
-    bool can_crack = obj_ && obj_->kind == SceneKind::Target && !pieces;
+    if (grower_ && obj_) {
+      // An area impact (grown as a crushed zone), as a share of the object's size.
+      const double size = max_extent(obj_->bounds());
+      float share = size > 0 ? static_cast<float>(state_->impact_radius() / size) : 0.0f;
+      if (ImGui::SliderFloat("impact radius", &share, 0.0f, 0.1f, "%.3f of the size")) {
+        state_->set_impact_radius(share * size);
+        refresh_preview();
+      }
+    }
+    bool can_crack = obj_ && obj_->kind == SceneKind::Target && (!pieces || state_->held());
+    if (state_->held()) ImGui::TextWrapped("cracked, held together: a harder hit breaks it");
     if (can_crack) {
       if (preview)
         ImGui::Text("impact %.3f %.3f %.3f", preview->hit.point.x, preview->hit.point.y, preview->hit.point.z);
@@ -121,7 +131,7 @@ void Viewer::draw_ui(int w, int h) {
 }
 
 void Viewer::pick_at(double x, double y) {
-  if (!obj_ || obj_->kind != SceneKind::Target || state_->pieces()) return;
+  if (!obj_ || obj_->kind != SceneKind::Target || (state_->pieces() && !state_->held())) return;
   if (x >= viewport_width()) return;
   Ray r = cam_.ray(x, y, viewport_width(), height_);
   auto hit = crack_session()->pick(r);

@@ -60,6 +60,7 @@ void Viewer::run() {
   show_pattern_ = !opt_.hide_pattern;
   speed_ = static_cast<float>(opt_.speed);
   force_ = static_cast<float>(opt_.force);
+  state_->set_impact_radius(opt_.impact_radius);
   select(opt_.files.empty() ? -1 : opt_.object);
   if (!cam.empty()) {
     cam_.azimuth_deg = cam[0];

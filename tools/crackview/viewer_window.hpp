@@ -108,6 +108,7 @@ class Viewer {
   std::string library_error_;
   std::unique_ptr<ViewState> state_;  // made once the library is read
   GpuMesh gpu_preview_, gpu_preview_lines_, gpu_marker_;
+  GpuMesh gpu_held_lines_;  // the cracks of a Crack that held (ViewState::held_cracks)
   GpuBatch batch_;  // moving parts: the pieces after Crack, or a pieces file
 
   OrbitCamera cam_;

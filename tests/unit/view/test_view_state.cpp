@@ -198,3 +198,71 @@ TEST(ViewState, GrownPatternsFollowTheForce) {
   EXPECT_GT(c.pieces, 3u);
   for (const ScenePart& part : st.pieces()->parts) EXPECT_FALSE(part.mesh.triangles.empty());
 }
+
+// Cracks that hold: a Crack under the material's breaking force (glass 0.2)
+// leaves the pieces bonded, at rest, in the object's place, with the cracks
+// drawn; the object can be hit again: a weak hit keeps it held, a hard one
+// fractures the held pieces again and breaks every bond, and they fall.
+TEST(ViewState, WeakHitHoldsHarderHitBreaks) {
+  Plate p;
+  ViewState st({0.25, false}, &p.lib);
+  st.show(&p.target);
+  FractureOptions tap, blow;
+  tap.force = 0.1;
+  blow.force = 2;
+  st.place_impact(p.hit(st), tap);
+  const ViewState::Cracked c = st.crack(tap);
+  EXPECT_TRUE(c.held);
+  EXPECT_TRUE(st.held());
+  EXPECT_FALSE(st.animating());
+  EXPECT_FALSE(st.held_cracks().empty());
+  ASSERT_NE(st.pieces(), nullptr);
+  EXPECT_GT(c.pieces, 1u);
+  for (const ScenePart& part : st.pieces()->parts) EXPECT_EQ(part.velocity, (Vec3{0, 0, 0}));
+  EXPECT_TRUE(st.can_crack());  // the same impact again: still under the force
+  const size_t held_lines = st.held_cracks().size();
+
+  st.place_impact(p.hit(st), tap);  // weak again: more cracks, still held
+  EXPECT_TRUE(st.crack(tap).held);
+  EXPECT_GT(st.held_cracks().size(), held_lines);
+  const size_t held_pieces = st.pieces()->parts.size();
+
+  st.place_impact(p.hit(st), blow);  // hard: every bond breaks
+  const ViewState::Cracked broke = st.crack(blow);
+  EXPECT_FALSE(broke.held);
+  EXPECT_FALSE(st.held());
+  EXPECT_TRUE(st.held_cracks().empty());
+  EXPECT_TRUE(st.animating());
+  EXPECT_GE(broke.pieces, held_pieces);  // the held cracks stay, the hit adds its own
+  size_t moving = 0;
+  for (const ScenePart& part : st.pieces()->parts) moving += !(part.velocity == Vec3{0, 0, 0});
+  EXPECT_GT(moving, broke.pieces / 2);
+  EXPECT_FALSE(st.can_crack());
+
+  st.reset();
+  EXPECT_FALSE(st.held());
+  EXPECT_EQ(st.pieces(), nullptr);
+}
+
+// An area impact: with a grower, the impact radius grows a crushed zone
+// (the roots start on its rim); no impact radius, a point.
+TEST(ViewState, AreaImpactGrowsACrushedZone) {
+  Plate p;
+  const PatternGrower grower(std::string(CRACKKIT_SOURCE_DIR) + "/data/textures/plate.png");
+  ViewState st({0.25, false}, nullptr, &grower);
+  st.show(&p.target);
+  const size_t point = st.place_impact(p.hit(st), FractureOptions{}).pattern->volumes.size();
+  st.set_impact_radius(0.1 * max_extent(p.target.bounds()));
+  const CrackSession::Preview& pv = st.place_impact(p.hit(st), FractureOptions{});
+  ASSERT_NE(pv.pattern, nullptr);
+  EXPECT_NE(pv.pattern->volumes.size(), point);
+  // The crushed disc is one volume around the impact: the pattern's origin.
+  bool crushed = false;
+  for (const PatternVolume& v : pv.pattern->volumes) {
+    const Bounds b = bounds(v.mesh);
+    crushed |= b.lo.x < 0 && b.hi.x > 0 && b.lo.y < 0 && b.hi.y > 0 && v.volume > 0;
+  }
+  EXPECT_TRUE(crushed);
+  ASSERT_TRUE(st.can_crack());
+  EXPECT_GT(st.crack(FractureOptions{}).pieces, 3u);
+}
