@@ -5,11 +5,14 @@
 #include <unistd.h>
 
 #include <clocale>
+#include <cstdlib>
 #include <cmath>
 #include <iostream>
 #include <new>
 
 #include "crackkit/error.hpp"
+#include "crackkit/image.hpp"
+#include "crackkit/module.hpp"
 #include "crackkit/version.hpp"
 
 namespace crackkit {
@@ -84,6 +87,20 @@ Json Tool::config() const {
   return j;
 }
 
+namespace {
+// The environment a tool honours, read here and nowhere in the library:
+// where the optional modules are (tests and unusual installs), and which
+// image reader `automatic` means (tests and benchmarks compare the two).
+void apply_environment() {
+  if (const char* e = std::getenv("CRACKKIT_OIIO_MODULE"); e && *e) set_module_path("libcrackkit_oiio.so", e);
+  if (const char* e = std::getenv("CRACKKIT_ASSIMP_IMPORTER"); e && *e) set_module_path("crackkit-assimp-import", e);
+  if (const char* e = std::getenv("CRACKKIT_IMAGE_READER"); e && *e) {
+    if (std::string(e) == "oiio") set_default_image_reader(ImageReader::oiio);
+    if (std::string(e) == "light") set_default_image_reader(ImageReader::light);
+  }
+}
+}  // namespace
+
 int Tool::run(int argc, char** argv, const std::function<void()>& body) {
   std::setlocale(LC_ALL, "C");
   // A tool runs once and exits: keep freed memory for the next allocation
@@ -94,6 +111,7 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_TOP_PAD, 64 << 20);
   std::ios::sync_with_stdio(true);
+  apply_environment();
   for (int i = 0; i < argc; ++i) command_line_ += (i ? " " : "") + shell_quote(argv[i]);
   auto report = [&](const std::string& what) {
     std::cerr << name_ << ": error: " << what << "\n" << name_ << ": command: " << command_line_ << "\n";

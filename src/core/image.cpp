@@ -25,6 +25,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -93,7 +94,7 @@ const OiioModule& oiio_module() {
   static OiioModule m;
   static std::once_flag once;
   std::call_once(once, [] {
-    open_module("libcrackkit_oiio.so", "CRACKKIT_OIIO_MODULE", "OpenImageIO", [](void* h) {
+    open_module("libcrackkit_oiio.so", "OpenImageIO", [](void* h) {
       auto abi = reinterpret_cast<decltype(&crackkit_oiio_abi)>(::dlsym(h, "crackkit_oiio_abi"));
       m.read = reinterpret_cast<decltype(m.read)>(::dlsym(h, "crackkit_oiio_read"));
       m.free = reinterpret_cast<decltype(m.free)>(::dlsym(h, "crackkit_oiio_free"));
@@ -218,16 +219,10 @@ bool decode_light(Light kind, int channels, const std::string& b, Decoded* d) {
   return true;
 }
 
-// Which reader a tool uses: CRACKKIT_IMAGE_READER=oiio forces the module,
-// =light forbids it (for tests and benchmarks); otherwise automatic.
-ImageReader reader_from_env(ImageReader r) {
-  if (r != ImageReader::automatic) return r;
-  const char* e = std::getenv("CRACKKIT_IMAGE_READER");
-  if (!e || !*e) return r;
-  if (std::strcmp(e, "oiio") == 0) return ImageReader::oiio;
-  if (std::strcmp(e, "light") == 0) return ImageReader::light;
-  return r;
-}
+std::atomic<ImageReader> g_default_reader{ImageReader::automatic};
+
+// The reader asked for, or where that is automatic, the process's default.
+ImageReader reader_or_default(ImageReader r) { return r != ImageReader::automatic ? r : g_default_reader.load(); }
 
 bool wants_colour(const std::string& mode, int alpha) {
   if (mode == "auto") return alpha < 0;
@@ -278,7 +273,7 @@ float Grey::bilinear(double x, double y) const {
 
 StrengthTexture read_strength_texture(const std::string& path, const std::string& channel, bool invert,
                                       ImageReader reader) {
-  reader = reader_from_env(reader);
+  reader = reader_or_default(reader);
   StrengthTexture t;
   t.path = path;
   std::string bytes = read_file(path);  // also gives the unreadable-file message
@@ -361,7 +356,7 @@ Grey halve(const Grey& prev) {
 }  // namespace
 
 std::vector<Grey> mip_chain(const Grey& base, int max_levels, ImageReader reader) {
-  reader = reader_from_env(reader);
+  reader = reader_or_default(reader);
   std::vector<Grey> out{base};
   while (static_cast<int>(out.size()) < max_levels) {
     const Grey& prev = out.back();
@@ -506,5 +501,7 @@ std::array<float, 3> palette(int i) {
   }
   return {static_cast<float>(r), static_cast<float>(g), static_cast<float>(b)};
 }
+
+void set_default_image_reader(ImageReader r) { g_default_reader.store(r); }
 
 }  // namespace crackkit

@@ -219,7 +219,7 @@ std::vector<NamedMesh> read_assimp(const std::string& path, const std::string& b
   const std::string ext = extension_lower(path);
   std::string error;
   // Looked up for each file (a few access() calls beside a process start).
-  const std::string importer = find_module_program("crackkit-assimp-import", "CRACKKIT_ASSIMP_IMPORTER", error);
+  const std::string importer = find_module_program("crackkit-assimp-import", error);
   if (importer.empty())
     fail_input(shown, "reading ." + ext + " needs crackkit's Assimp importer, which cannot be found (" + error +
                           "; set CRACKKIT_ASSIMP_IMPORTER to its path)");

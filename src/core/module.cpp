@@ -4,7 +4,8 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
-#include <cstdlib>
+#include <map>
+#include <mutex>
 #include <vector>
 
 #ifndef CRACKKIT_MODULE_DIR_INSTALLED
@@ -14,6 +15,12 @@
 namespace crackkit {
 
 namespace {
+std::mutex g_paths_mutex;
+std::map<std::string, std::string>& module_paths() {
+  static std::map<std::string, std::string> paths;
+  return paths;
+}
+
 std::string exe_dir() {
   char buf[4096];
   ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
@@ -44,14 +51,20 @@ std::string library_dir() {
   return dir == exe ? "" : dir;
 }
 
-// Where a module or helper program `file_name` may be: $env_var when set, else
-// build/bin/tool -> build/lib/crackkit/, PREFIX/bin/tool -> PREFIX/lib/crackkit/,
+// Where a module or helper program `file_name` may be: the path set for it,
+// else build/bin/tool -> build/lib/crackkit/, PREFIX/bin/tool -> PREFIX/lib/crackkit/,
 // PREFIX/lib/libcrackkit.so -> PREFIX/lib/crackkit/, then the PREFIX/lib/crackkit/
 // the build was configured for.
-std::vector<std::string> module_candidates(const char* file_name, const char* env_var) {
+std::vector<std::string> module_candidates(const char* file_name) {
   std::vector<std::string> tries;
-  if (const char* env = std::getenv(env_var); env && *env) {
-    tries.push_back(env);
+  std::string set;
+  {
+    std::lock_guard<std::mutex> lock(g_paths_mutex);
+    auto it = module_paths().find(file_name);
+    if (it != module_paths().end()) set = it->second;
+  }
+  if (!set.empty()) {
+    tries.push_back(set);
   } else {
     std::string dir = exe_dir();
     if (!dir.empty()) tries.push_back(dir + "/../lib/crackkit/" + file_name);
@@ -62,10 +75,16 @@ std::vector<std::string> module_candidates(const char* file_name, const char* en
 }
 }  // namespace
 
-void* open_module(const char* file_name, const char* env_var, const char* what,
-                  const std::function<bool(void*)>& bind, std::string& error) {
+void set_module_path(const std::string& file_name, const std::string& path) {
+  std::lock_guard<std::mutex> lock(g_paths_mutex);
+  if (path.empty()) module_paths().erase(file_name);
+  else module_paths()[file_name] = path;
+}
+
+void* open_module(const char* file_name, const char* what, const std::function<bool(void*)>& bind,
+                  std::string& error) {
   std::string first_error;
-  for (const std::string& path : module_candidates(file_name, env_var)) {
+  for (const std::string& path : module_candidates(file_name)) {
     if (::access(path.c_str(), F_OK) != 0 && !first_error.empty()) continue;
     void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!h) {
@@ -83,8 +102,8 @@ void* open_module(const char* file_name, const char* env_var, const char* what,
   return nullptr;
 }
 
-std::string find_module_program(const char* file_name, const char* env_var, std::string& error) {
-  const std::vector<std::string> tries = module_candidates(file_name, env_var);
+std::string find_module_program(const char* file_name, std::string& error) {
+  const std::vector<std::string> tries = module_candidates(file_name);
   for (const std::string& path : tries)
     if (::access(path.c_str(), X_OK) == 0) {
       error.clear();

@@ -27,7 +27,10 @@ class Tool {
   bool verbose() const { return verbose_ && !quiet_; }
 
   // Parses argv, then calls body() unless --help/--version/--print-config
-  // answered already. Returns the process exit code.
+  // answered already. Returns the process exit code. Before anything it
+  // applies the environment a tool honours: CRACKKIT_OIIO_MODULE and
+  // CRACKKIT_ASSIMP_IMPORTER (set_module_path), CRACKKIT_IMAGE_READER=oiio|light
+  // (set_default_image_reader).
   int run(int argc, char** argv, const std::function<void()>& body);
 
   // The resolved options as JSON (what --print-config prints).

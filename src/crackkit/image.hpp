@@ -14,6 +14,10 @@ namespace crackkit {
 // the built-in reader does not take). The environment variable
 // CRACKKIT_IMAGE_READER=oiio|light forces one for a whole tool run.
 enum class ImageReader { automatic, light, oiio };
+// What `automatic` means in this process: automatic (the light reader where
+// it can, else the OpenImageIO module), light (never the module) or oiio
+// (always it). The tools set it from CRACKKIT_IMAGE_READER (crackkit/cli.hpp).
+void set_default_image_reader(ImageReader r);
 
 // One float channel, row 0 = the image's top row.
 struct Grey {

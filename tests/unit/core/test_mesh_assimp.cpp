@@ -18,6 +18,7 @@
 
 #include "crackkit/error.hpp"
 #include "crackkit/mesh.hpp"
+#include "crackkit/module.hpp"
 
 using namespace crackkit;
 namespace fs = std::filesystem;
@@ -312,18 +313,18 @@ TEST(MeshAssimp, ImportWhileOtherThreadsAllocate) {
 TEST(MeshAssimp, ImporterMissingOrForeign) {
   const std::string fbx = assimp_export(source_obj(), "who.fbx", "fbxa");
   struct Restore {
-    ~Restore() { ::unsetenv("CRACKKIT_ASSIMP_IMPORTER"); }
+    ~Restore() { set_module_path("crackkit-assimp-import", ""); }
   } restore;
-  ::setenv("CRACKKIT_ASSIMP_IMPORTER", "/nonexistent/crackkit-assimp-import", 1);
+  set_module_path("crackkit-assimp-import", "/nonexistent/crackkit-assimp-import");
   EXPECT_EQ(read_error(fbx),
             "who.fbx: reading .fbx needs crackkit's Assimp importer, which cannot be found "
             "(/nonexistent/crackkit-assimp-import: not found; set CRACKKIT_ASSIMP_IMPORTER to its path)");
-  ::setenv("CRACKKIT_ASSIMP_IMPORTER", "/bin/true", 1);  // exits 0, says nothing
+  set_module_path("crackkit-assimp-import", "/bin/true");  // exits 0, says nothing
   EXPECT_EQ(read_error(fbx),
             "who.fbx: not a readable fbx file (Assimp: the importer sent a malformed scene "
             "(is /bin/true of this crackkit version?))");
-  ::setenv("CRACKKIT_ASSIMP_IMPORTER", "/bin/false", 1);
+  set_module_path("crackkit-assimp-import", "/bin/false");
   EXPECT_EQ(read_error(fbx), "who.fbx: not a readable fbx file (Assimp: the importer crashed (exit status 1))");
-  ::unsetenv("CRACKKIT_ASSIMP_IMPORTER");
+  set_module_path("crackkit-assimp-import", "");
   EXPECT_EQ(read_mesh(fbx).triangles.size(), read_mesh(source_obj().string()).triangles.size());
 }
