@@ -68,7 +68,13 @@ using Vb = CGAL::Triangulation_vertex_base_with_info_2<uint32_t, K>;
 using Fbi = CGAL::Triangulation_face_base_with_info_2<int, K>;
 using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbi>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_requiring_constructions_tag>;
+using CdtBase =
+    CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_requiring_constructions_tag>;
+// Its mark_constraint made public: what insert_constraint does, and all it
+// does, for a constraint that is an edge already (Retriangulator::run).
+struct CDT : CdtBase {
+  using CdtBase::mark_constraint;
+};
 using Clock = std::chrono::steady_clock;
 
 constexpr uint32_t kNone = UINT32_MAX;
@@ -83,10 +89,64 @@ int orient(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
       CGAL::orientation(P3(a.x, a.y, a.z), P3(b.x, b.y, b.z), P3(c.x, c.y, c.z), P3(d.x, d.y, d.z)));
 }
 
+// The hot orientations of the cut, orient(p, q, r, s) with p, q (and r) fixed
+// over several calls: CGAL's Epick filter for it (Static_filters/
+// Orientation_3.h) with the fixed points' differences and minor computed
+// once, the same operations in the same order, so the same decisions; where
+// that filter cannot decide, CGAL's whole predicate (the filter again, then
+// intervals, then exact arithmetic).
+int orient_decided(double det, double mx, double my, double mz, const Vec3& p, const Vec3& q, const Vec3& r,
+                   const Vec3& s) {
+  const double eps = 5.1107127829973299e-15 * mx * my * mz;
+  const double lo = std::min({mx, my, mz}), hi = std::max({mx, my, mz});
+  if (lo < 1e-97) {
+    if (lo == 0) return 0;
+  } else if (hi < 1e102) {
+    if (det > eps) return 1;
+    if (det < -eps) return -1;
+  }
+  return orient(p, q, r, s);
+}
+struct OrientFrom {  // p, q fixed
+  const Vec3 &p, &q;
+  double pqx, pqy, pqz, ax, ay, az;
+  OrientFrom(const Vec3& p_, const Vec3& q_) : p(p_), q(q_) {
+    pqx = q.x - p.x, pqy = q.y - p.y, pqz = q.z - p.z;
+    ax = std::abs(pqx), ay = std::abs(pqy), az = std::abs(pqz);
+  }
+  int operator()(const Vec3& r, const Vec3& s) const {
+    const double prx = r.x - p.x, pry = r.y - p.y, prz = r.z - p.z;
+    const double psx = s.x - p.x, psy = s.y - p.y, psz = s.z - p.z;
+    const double mx = std::max({ax, std::abs(prx), std::abs(psx)});
+    const double my = std::max({ay, std::abs(pry), std::abs(psy)});
+    const double mz = std::max({az, std::abs(prz), std::abs(psz)});
+    const double m01 = pqx * pry - prx * pqy, m02 = pqx * psy - psx * pqy, m12 = prx * psy - psx * pry;
+    return orient_decided(m01 * psz - m02 * prz + m12 * pqz, mx, my, mz, p, q, r, s);
+  }
+};
+struct PlaneSide {  // orient(p, q, r, s): p, q, r fixed
+  const Vec3 &p, &q, &r;
+  double pqx, pqy, pqz, prx, pry, prz, m01, ax, ay, az;
+  PlaneSide(const Vec3& p_, const Vec3& q_, const Vec3& r_) : p(p_), q(q_), r(r_) {
+    pqx = q.x - p.x, pqy = q.y - p.y, pqz = q.z - p.z;
+    prx = r.x - p.x, pry = r.y - p.y, prz = r.z - p.z;
+    m01 = pqx * pry - prx * pqy;
+    ax = std::max(std::abs(pqx), std::abs(prx)), ay = std::max(std::abs(pqy), std::abs(pry));
+    az = std::max(std::abs(pqz), std::abs(prz));
+  }
+  int operator()(const Vec3& s) const {
+    const double psx = s.x - p.x, psy = s.y - p.y, psz = s.z - p.z;
+    const double m02 = pqx * psy - psx * pqy, m12 = prx * psy - psx * pry;
+    return orient_decided(m01 * psz - m02 * prz + m12 * pqz, std::max(ax, std::abs(psx)), std::max(ay, std::abs(psy)),
+                          std::max(az, std::abs(psz)), p, q, r, s);
+  }
+};
+
 // Whether the line through a, b meets the triangle q inside (+1), outside (0),
 // or on its border (special position), from the three edge orientations.
 int line_through_triangle(const Vec3& a, const Vec3& b, const Vec3* q) {
-  int s0 = orient(a, b, q[0], q[1]), s1 = orient(a, b, q[1], q[2]), s2 = orient(a, b, q[2], q[0]);
+  const OrientFrom ab(a, b);
+  int s0 = ab(q[0], q[1]), s1 = ab(q[1], q[2]), s2 = ab(q[2], q[0]);
   if (s0 != 0 && s0 == s1 && s1 == s2) return 1;
   bool pos = s0 > 0 || s1 > 0 || s2 > 0, neg = s0 < 0 || s1 < 0 || s2 < 0;
   if (pos && neg) return 0;
@@ -320,6 +380,17 @@ class Retriangulator {
     // A constraint through another point is split there by the CDT: then it
     // is no longer an edge, and the point lies on it after rounding.
     auto constrain = [&](uint32_t p, uint32_t q) {
+      // Most constraints (the polygon's border pieces) are edges already:
+      // CGAL's insert_constraint would find the edge (walking round p, an
+      // orientation test per neighbour, exact where they are nearly
+      // collinear, as border points are) and mark it, nothing else. Marked
+      // here directly, the triangulation is the same, in the same order.
+      CDT::Face_handle f;
+      int i;
+      if (cdt_.dimension() == 2 && cdt_.is_edge(vh_[p], vh_[q], f, i)) {
+        cdt_.mark_constraint(f, i);
+        return;
+      }
       cdt_.insert_constraint(vh_[p], vh_[q]);
       if (!cdt_.is_edge(vh_[p], vh_[q])) special("a cut segment passes through a point after rounding");
     };
@@ -703,22 +774,37 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     for (uint32_t w = 0; w < W.tris.size(); ++w) for_cells(wbox[w], [&](size_t c) { clist[fill[c]++] = w; });
   }
   const Box all{{wlo[0], wlo[1], wlo[2]}, {whi[0], whi[1], whi[2]}};
+  // Runs of target triangles over the workers, their pairs joined in order.
+  const uint32_t tri_run = 512;
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> run_pairs((target.tris.size() + tri_run - 1) / tri_run);
+  std::vector<std::vector<uint32_t>> stamps(worker_count(threads));
+  parallel_for(run_pairs.size(), threads, [&](size_t r, unsigned worker) {
+    std::vector<uint32_t>& stamp = stamps[worker];
+    if (stamp.empty()) stamp.assign(W.tris.size(), UINT32_MAX);
+    std::vector<uint32_t> mine;
+    const uint32_t end = static_cast<uint32_t>(std::min<size_t>(target.tris.size(), (r + 1) * size_t{tri_run}));
+    for (uint32_t t = static_cast<uint32_t>(r) * tri_run; t < end; ++t) {
+      Box b = tri_box(target, t);
+      if (!meet(b, all)) continue;
+      mine.clear();
+      for_cells(b, [&](size_t c) {
+        for (uint32_t i = cstart[c]; i < cstart[c + 1]; ++i) {
+          uint32_t w = clist[i];
+          if (stamp[w] == t) continue;
+          stamp[w] = t;
+          if (meet(b, wbox[w])) mine.push_back(w);
+        }
+      });
+      std::sort(mine.begin(), mine.end());  // pairs by (t, w): deterministic
+      for (uint32_t w : mine) run_pairs[r].emplace_back(t, w);
+    }
+  });
   std::vector<std::pair<uint32_t, uint32_t>> pairs;
-  std::vector<uint32_t> stamp(W.tris.size(), UINT32_MAX), mine;
-  for (uint32_t t = 0; t < target.tris.size(); ++t) {
-    Box b = tri_box(target, t);
-    if (!meet(b, all)) continue;
-    mine.clear();
-    for_cells(b, [&](size_t c) {
-      for (uint32_t i = cstart[c]; i < cstart[c + 1]; ++i) {
-        uint32_t w = clist[i];
-        if (stamp[w] == t) continue;
-        stamp[w] = t;
-        if (meet(b, wbox[w])) mine.push_back(w);
-      }
-    });
-    std::sort(mine.begin(), mine.end());  // pairs by (t, w): deterministic
-    for (uint32_t w : mine) pairs.emplace_back(t, w);
+  {
+    size_t n = 0;
+    for (const auto& rp : run_pairs) n += rp.size();
+    pairs.reserve(n);
+    for (const auto& rp : run_pairs) pairs.insert(pairs.end(), rp.begin(), rp.end());
   }
   C.pairs = pairs.size();
   T.select += secs(t0);
@@ -762,13 +848,15 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
       const Vec3 P[3] = {target.points[tt[0]], target.points[tt[1]], target.points[tt[2]]};
       const Vec3 Q[3] = {W.points[wt[0]], W.points[wt[1]], W.points[wt[2]]};
       int sT[3], sW[3];
+      const PlaneSide wall_plane(Q[0], Q[1], Q[2]);
       for (int i = 0; i < 3; ++i) {
-        sT[i] = orient(Q[0], Q[1], Q[2], P[i]);
+        sT[i] = wall_plane(P[i]);
         if (sT[i] == 0) special("a target vertex lies on a crack wall's plane");
       }
       if (sT[0] == sT[1] && sT[1] == sT[2]) continue;
+      const PlaneSide target_plane(P[0], P[1], P[2]);
       for (int j = 0; j < 3; ++j) {
-        sW[j] = orient(P[0], P[1], P[2], Q[j]);
+        sW[j] = target_plane(Q[j]);
         if (sW[j] == 0) special("a crack wall's vertex lies on a target triangle's plane");
       }
       if (sW[0] == sW[1] && sW[1] == sW[2]) continue;
