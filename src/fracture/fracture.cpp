@@ -332,6 +332,11 @@ Work attribute(const SplitPart& part, const std::vector<uint32_t>& tris, const S
   // shared when material, normal and UV are the same bits.
   std::vector<uint32_t> head(part.mesh.points.size(), UINT32_MAX), next, gindex(part.mesh.points.size(), UINT32_MAX);
   std::vector<VKey> keys;
+  // Room for every vertex once and a seam's worth more: no regrowth on the way.
+  const size_t room = part.mesh.points.size() + part.mesh.points.size() / 4 + 16;
+  out.positions.reserve(room), out.normals.reserve(room), out.uvs.reserve(room), keys.reserve(room), next.reserve(room);
+  out.triangles.reserve(tris.size()), out.tri_material.reserve(tris.size()), w.cap.reserve(tris.size());
+  w.geo.tris.reserve(tris.size()), w.geo.points.reserve(part.mesh.points.size());
   auto vertex = [&](uint32_t gpos, int mat, Vec3 n, Vec2 uv) {
     VKey k{gpos, mat, {bits(n.x), bits(n.y), bits(n.z)}, {bits(uv.x), bits(uv.y)}};
     for (uint32_t v = head[gpos]; v != UINT32_MAX; v = next[v])
@@ -566,7 +571,10 @@ CapMatch match_caps(const std::vector<Work>& ws) {
     auto corners = [&](int i, uint32_t t) {
       const GeoMesh& g = ws[i].geo;
       std::array<Vec3, 3> c{g.points[g.tris[t][0]], g.points[g.tris[t][1]], g.points[g.tris[t][2]]};
-      std::sort(c.begin(), c.end(), [](Vec3 p, Vec3 q) { return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z); });
+      auto lt = [](const Vec3& p, const Vec3& q) { return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z); };
+      if (lt(c[1], c[0])) std::swap(c[0], c[1]);  // three compare-and-swaps sort three
+      if (lt(c[2], c[1])) std::swap(c[1], c[2]);
+      if (lt(c[1], c[0])) std::swap(c[0], c[1]);
       return c;
     };
     std::vector<Cap> caps;

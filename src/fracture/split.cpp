@@ -276,7 +276,7 @@ class Retriangulator {
   // would (and only among diagonals that leave both halves turning the right
   // way after rounding). Returns false, writing nothing, when the segment is
   // not of that kind or no diagonal is valid: run() then triangulates.
-  bool run_one_segment(const std::array<uint32_t, 3>& corners, const std::array<std::vector<uint32_t>, 3>& on_edge,
+  bool run_one_segment(const std::array<uint32_t, 3>& corners, std::span<const std::vector<uint32_t>> on_edge,
                        const std::vector<uint32_t>& inner, const std::vector<std::array<int, 4>>& segs,
                        std::vector<Face>& faces, std::array<int, 3>& corner_label) {
     if (segs.size() != 1 || !inner.empty()) return false;
@@ -812,7 +812,6 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   // 2. Segments t ∩ w and their end points, by exact predicates.
   auto t1 = Clock::now();
   Points pts{&target, &W, {}, {}, static_cast<uint32_t>(target.points.size()), static_cast<uint32_t>(W.points.size())};
-  EdgeMap xcache(pairs.size()), ycache(pairs.size());  // (target edge, wall) / (wall edge, target) -> point
   std::unordered_set<Vec3, PosHash> fresh_at;
   std::vector<Segment> segs;
   auto fresh_point = [&](Vec3 p, double lambda, const Vec3* corners_a, const Vec3* corners_b) {
@@ -893,6 +892,13 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     }
   });
   // Then in pair order: one id per point, and the segments.
+  size_t ncuts = 0;
+  for (const auto& in_run : cuts) ncuts += in_run.size();
+  EdgeMap xcache(2 * ncuts), ycache(2 * ncuts);  // (target edge, wall) / (wall edge, target) -> point
+  segs.reserve(ncuts);
+  pts.fresh.reserve(2 * ncuts);
+  pts.param.reserve(2 * ncuts);
+  fresh_at.reserve(2 * ncuts);
   for (const auto& in_run : cuts)
     for (const Cut& cut : in_run) {
       auto [t, w] = pairs[cut.pair];
@@ -1002,24 +1008,35 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   const size_t target_tasks = tasks.size();
   if (caps) add_tasks(true, [&](const Segment& sg) { return WF.of[sg.w]; });
   std::vector<std::unique_ptr<Retriangulator>> workers(worker_count(threads));
+  struct Scratch {  // per worker, kept from task to task (their room with them)
+    std::vector<std::vector<uint32_t>> on_edge;
+    std::vector<uint32_t> inner, corners;
+    std::vector<std::array<int, 4>> sides, raw;
+    std::vector<std::pair<uint32_t, uint32_t>> end_tri, from_dropped;
+  };
+  std::vector<Scratch> scratch(workers.size());
   std::vector<size_t> cost(tasks.size());  // a wall's triangulation grows with its points
   for (size_t i = 0; i < tasks.size(); ++i) cost[i] = (tasks[i].end - tasks[i].begin) * (tasks[i].wall ? 4 : 1);
   parallel_for_costliest_first(cost, threads, [&](size_t ti, unsigned worker) {
     auto& retri = workers[worker];
     if (!retri) retri = std::make_unique<Retriangulator>(pts);
     Task& task = tasks[ti];
-    std::vector<std::vector<uint32_t>> on_edge;
-    std::vector<uint32_t> inner;
-    std::vector<std::array<int, 4>> sides;
-    std::vector<std::pair<uint32_t, uint32_t>> end_tri;  // (kept crossing point, the target triangle it lies in)
+    Scratch& sc = scratch[worker];
+    std::vector<std::vector<uint32_t>>& on_edge = sc.on_edge;
+    std::vector<uint32_t>& inner = sc.inner;
+    std::vector<std::array<int, 4>>& sides = sc.sides;
+    std::vector<std::pair<uint32_t, uint32_t>>& end_tri = sc.end_tri;  // (kept crossing point, the target triangle it lies in)
+    inner.clear(), sides.clear(), end_tri.clear();
     // The task's points (on the polygon's edge k, in order from corner k, or
     // inside) and its segments with the labels left and right of them, the
     // segments through dropped points joined. `slot`: the polygon edge an
     // end lies on, or -1.
     auto gather = [&](const Task& tk, std::span<const uint32_t> ids, auto&& slot, auto&& labels) {
-      on_edge.assign(ids.size(), {});
-      std::vector<std::array<int, 4>> raw;
-      std::vector<std::pair<uint32_t, uint32_t>> from_dropped;  // (dropped start pid, raw index)
+      on_edge.resize(ids.size());
+      for (auto& e : on_edge) e.clear();
+      std::vector<std::array<int, 4>>& raw = sc.raw;
+      std::vector<std::pair<uint32_t, uint32_t>>& from_dropped = sc.from_dropped;  // (dropped start pid, raw index)
+      raw.clear(), from_dropped.clear();
       for (size_t s = tk.begin; s < tk.end; ++s) {
         const Segment& sg = segs[order[s]];
         for (const End* e : {&sg.start, &sg.end}) {
@@ -1037,7 +1054,7 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
       inner.erase(std::unique(inner.begin(), inner.end()), inner.end());
       for (size_t e = 0; e < ids.size(); ++e) sort_edge(on_edge[e], ids[e] > ids[(e + 1) % ids.size()]);
       if (from_dropped.empty()) {
-        sides = std::move(raw);
+        sides.swap(raw);
         return;
       }
       std::sort(from_dropped.begin(), from_dropped.end());
@@ -1064,7 +1081,8 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     };
     // The polygon's points as pids (wall points follow the target's).
     auto run = [&](const Facets::Facet& fc, uint32_t offset) {
-      std::vector<uint32_t> corners(fc.loop.size());
+      std::vector<uint32_t>& corners = sc.corners;
+      corners.resize(fc.loop.size());
       for (size_t i = 0; i < corners.size(); ++i) corners[i] = fc.loop[i] + offset;
       task.corner_label.resize(corners.size());
       retri->run(corners, on_edge, inner, sides, task.faces, task.corner_label);
@@ -1080,11 +1098,9 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
           });
       if (fc.loop.size() == 3) {
         std::array<uint32_t, 3> tri{fc.loop[0], fc.loop[1], fc.loop[2]};
-        std::array<std::vector<uint32_t>, 3> edges3{std::move(on_edge[0]), std::move(on_edge[1]),
-                                                    std::move(on_edge[2])};
         std::array<int, 3> corner3;
-        if (!retri->run_one_segment(tri, edges3, inner, sides, task.faces, corner3))
-          retri->run(tri, edges3, inner, sides, task.faces, corner3);
+        if (!retri->run_one_segment(tri, on_edge, inner, sides, task.faces, corner3))
+          retri->run(tri, on_edge, inner, sides, task.faces, corner3);
         task.corner_label.assign(corner3.begin(), corner3.end());
       } else {
         run(fc, 0);
