@@ -15,6 +15,8 @@
 // only the speed of the cut does. Figures only: crackview's bench holds the
 // target (the `fracture` part of its crack_to_first_frame_ms).
 //
+// Figures go to stdout (bench/run.sh keeps them in out/bench/bench_fracture_plate.txt);
+// the --benchmark_out arguments run.sh gives every program are ignored.
 // Environment (all optional):
 //   CRACKKIT_BENCH_LIBRARY  library.json (default out/lib/library.json)
 //   CRACKKIT_BENCH_ENTRIES  comma-separated texture/material/impact keys (default: the plate's five
@@ -22,7 +24,6 @@
 //   CRACKKIT_BENCH_REPS     timed calls per entry (default 41)
 //   CRACKKIT_BENCH_WARMUP   calls before them (default 5)
 //   CRACKKIT_BENCH_THREADS  FractureOptions::threads (default 0: one per hardware thread, as crackview)
-//   CRACKKIT_BENCH_OUT      folder for bench_fracture_plate.txt (default out/bench)
 #include <time.h>
 
 #include <algorithm>
@@ -30,8 +31,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -101,7 +100,7 @@ double quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
-int main() {
+int main() {  // arguments: none read (see above)
   const std::string src = CRACKKIT_SOURCE_DIR;
   const std::string lib_path = env("CRACKKIT_BENCH_LIBRARY", src + "/out/lib/library.json");
   const std::string entries =
@@ -109,10 +108,7 @@ int main() {
           "plate/glass/c,plate/glass/q1,plate/glass/q2,plate/glass/q3,plate/glass/q4,flat2/glass/q2,glassy/glass/q3");
   const int reps = std::max(1, std::atoi(env("CRACKKIT_BENCH_REPS", "41").c_str()));
   const int warmup = std::max(0, std::atoi(env("CRACKKIT_BENCH_WARMUP", "5").c_str()));
-  const std::string outdir = env("CRACKKIT_BENCH_OUT", "out/bench");
-  std::ostringstream file;
   auto say = [&](const std::string& s) {
-    file << s;
     std::fputs(s.c_str(), stdout);
     std::fflush(stdout);
   };
@@ -186,7 +182,5 @@ int main() {
     std::fprintf(stderr, "bench_fracture_plate: %s\n", e.what());
     return 1;
   }
-  std::filesystem::create_directories(outdir);
-  std::ofstream(outdir + "/bench_fracture_plate.txt") << file.str();
   return 0;
 }

@@ -53,7 +53,6 @@
 #include <memory>
 #include <numeric>
 #include <span>
-#include <unordered_set>
 
 #include "crackkit/fracture_split.hpp"
 #include "crackkit/parallel.hpp"
@@ -224,6 +223,44 @@ struct PosHash {
     x ^= bits(p.z) * 0xC2B2AE3D27D4EB4FULL + (x << 6) + (x >> 2);
     return static_cast<size_t>(x ^ (x >> 31));
   }
+};
+
+// Open addressing over the crossing points' positions (std::unordered_set
+// allocates a node per point): whether a position was met already.
+class FreshSet {
+ public:
+  explicit FreshSet(const std::vector<Vec3>& points, size_t n) : points_(points) {
+    size_t cap = 64;
+    while (cap < 2 * n) cap <<= 1;
+    slots_.assign(cap, kNone);
+  }
+  // Adds points_[id] unless a point at its position is there; false then.
+  bool insert(uint32_t id) {
+    if (2 * ++size_ > slots_.size()) grow();
+    return place(id);
+  }
+
+ private:
+  bool place(uint32_t id) {
+    const Vec3& p = points_[id];
+    const size_t mask = slots_.size() - 1;
+    for (size_t i = PosHash()(p) & mask;; i = (i + 1) & mask) {
+      if (slots_[i] == kNone) {
+        slots_[i] = id;
+        return true;
+      }
+      if (points_[slots_[i]] == p) return false;
+    }
+  }
+  void grow() {
+    std::vector<uint32_t> old = std::move(slots_);
+    slots_.assign(old.size() * 2, kNone);
+    for (uint32_t id : old)
+      if (id != kNone) place(id);
+  }
+  const std::vector<Vec3>& points_;
+  std::vector<uint32_t> slots_;
+  size_t size_ = 0;
 };
 
 // One end of a segment t ∩ w.
@@ -812,13 +849,14 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   // 2. Segments t ∩ w and their end points, by exact predicates.
   auto t1 = Clock::now();
   Points pts{&target, &W, {}, {}, static_cast<uint32_t>(target.points.size()), static_cast<uint32_t>(W.points.size())};
-  std::unordered_set<Vec3, PosHash> fresh_at;
+  std::unique_ptr<FreshSet> fresh_at;  // once the points' number is known
   std::vector<Segment> segs;
   auto fresh_point = [&](Vec3 p, double lambda, const Vec3* corners_a, const Vec3* corners_b) {
     for (int k = 0; k < 3; ++k)
       if (p == corners_a[k] || p == corners_b[k]) special("a crossing point rounds onto a vertex");
-    if (!fresh_at.insert(p).second) special("two crossing points round to one position");
     pts.fresh.push_back(p);
+    if (!fresh_at->insert(static_cast<uint32_t>(pts.fresh.size() - 1)))
+      special("two crossing points round to one position");
     pts.param.push_back(lambda);
     return pts.nt + pts.nw + static_cast<uint32_t>(pts.fresh.size() - 1);
   };
@@ -898,7 +936,7 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   segs.reserve(ncuts);
   pts.fresh.reserve(2 * ncuts);
   pts.param.reserve(2 * ncuts);
-  fresh_at.reserve(2 * ncuts);
+  fresh_at = std::make_unique<FreshSet>(pts.fresh, 2 * ncuts);
   for (const auto& in_run : cuts)
     for (const Cut& cut : in_run) {
       auto [t, w] = pairs[cut.pair];
