@@ -28,14 +28,6 @@ bool inside_by_parity(const GeoMesh& g, const std::vector<uint32_t>& tris, Vec3 
   return n % 2 == 1;
 }
 
-Vec3 velocity_of(const Piece& p, const Placement& pl) {
-  if (p.source_volume < 0) return {};
-  Vec3 d = p.centroid - pl.origin;
-  double r = length(d);
-  Vec3 dir = r > 0 ? d / r : pl.direction;
-  return dir * (pl.force * pl.scale_xy * std::exp(-r / pl.scale_xy));
-}
-
 }  // namespace
 
 // Connected components of a welded mesh, in order of first triangle. Joined
@@ -275,7 +267,7 @@ FractureResult assemble(const std::vector<SplitPart>& parts, const Source& src, 
   for (size_t i = 0; i < ws.size(); ++i) {
     Piece& p = ws[i].piece;
     p.id = static_cast<int>(i);
-    p.velocity = velocity_of(p, pl);
+    p.velocity = piece_velocity(p, pl);
     r.stats.output_triangles += p.mesh.triangles.size();
     r.pieces.push_back(std::move(p));
   }
@@ -284,3 +276,15 @@ FractureResult assemble(const std::vector<SplitPart>& parts, const Source& src, 
 }
 
 }  // namespace crackkit::fracture_detail
+
+namespace crackkit {
+
+Vec3 piece_velocity(const Piece& p, const Placement& pl) {
+  if (p.source_volume < 0) return {};
+  Vec3 d = p.centroid - pl.origin;
+  double r = length(d);
+  Vec3 dir = r > 0 ? d / r : pl.direction;
+  return dir * (pl.force * pl.scale_xy * std::exp(-r / pl.scale_xy));
+}
+
+}  // namespace crackkit
