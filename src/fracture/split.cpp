@@ -41,601 +41,17 @@
 // signs) joined: no decision changes, only fewer points and triangles.
 //
 // split_cgal.cpp's per-volume corefinement stays as the test oracle.
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Constrained_Delaunay_triangulation_2.h>
-#include <CGAL/Triangulation_face_base_with_info_2.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstring>
 #include <memory>
 #include <numeric>
 #include <span>
-#include <unordered_set>
 
-#include "crackkit/fracture_split.hpp"
 #include "crackkit/parallel.hpp"
+#include "split_detail.hpp"
+#include "split_retriangulate.hpp"
 
 namespace crackkit::fracture_detail {
-namespace {
-
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using P3 = K::Point_3;
-using P2 = K::Point_2;
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<uint32_t, K>;
-using Fbi = CGAL::Triangulation_face_base_with_info_2<int, K>;
-using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbi>;
-using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_requiring_constructions_tag>;
-using Clock = std::chrono::steady_clock;
-
-constexpr uint32_t kNone = UINT32_MAX;
-
-double secs(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
-
-[[noreturn]] void special(const char* what) { throw NotGeneralPosition{what}; }
-
-// Sign of ((b - a) x (c - a)) . (d - a), exactly.
-int orient(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  return static_cast<int>(
-      CGAL::orientation(P3(a.x, a.y, a.z), P3(b.x, b.y, b.z), P3(c.x, c.y, c.z), P3(d.x, d.y, d.z)));
-}
-
-// Whether the line through a, b meets the triangle q inside (+1), outside (0),
-// or on its border (special position), from the three edge orientations.
-int line_through_triangle(const Vec3& a, const Vec3& b, const Vec3* q) {
-  int s0 = orient(a, b, q[0], q[1]), s1 = orient(a, b, q[1], q[2]), s2 = orient(a, b, q[2], q[0]);
-  if (s0 != 0 && s0 == s1 && s1 == s2) return 1;
-  bool pos = s0 > 0 || s1 > 0 || s2 > 0, neg = s0 < 0 || s1 < 0 || s2 < 0;
-  if (pos && neg) return 0;
-  special("an edge of the target passes through an edge of a crack wall (or the reverse)");
-}
-
-struct EdgeKey {
-  uint64_t edge;  // lo << 32 | hi
-  uint32_t tri;
-  bool operator==(const EdgeKey& o) const { return edge == o.edge && tri == o.tri; }
-};
-struct EdgeKeyHash {
-  // splitmix64's finaliser over both words: the low bits (the table's index)
-  // depend on every bit of the key.
-  static uint64_t mix(uint64_t x) {
-    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-    return x ^ (x >> 31);
-  }
-  size_t operator()(const EdgeKey& k) const { return static_cast<size_t>(mix(k.edge ^ mix(k.tri + 0x9E3779B97F4A7C15ULL))); }
-};
-// Open addressing from an EdgeKey to a point id (std::unordered_map
-// allocates a node per entry; this is the hot map of the cut).
-class EdgeMap {
- public:
-  explicit EdgeMap(size_t n) {
-    size_t cap = 64;
-    while (cap < 2 * n) cap <<= 1;
-    keys_.resize(cap);
-    vals_.assign(cap, kEmpty);
-  }
-  // The value at `k`, and whether it was just inserted (as kNone).
-  std::pair<uint32_t*, bool> try_emplace(const EdgeKey& k) {
-    size_t mask = keys_.size() - 1;
-    for (size_t i = EdgeKeyHash()(k) & mask;; i = (i + 1) & mask) {
-      if (vals_[i] == kEmpty) {
-        if (++size_ * 2 > keys_.size()) {
-          grow();
-          return try_emplace(k);
-        }
-        keys_[i] = k;
-        vals_[i] = kNone;
-        return {&vals_[i], true};
-      }
-      if (keys_[i] == k) return {&vals_[i], false};
-    }
-  }
-
- private:
-  static constexpr uint32_t kEmpty = UINT32_MAX - 1;
-  void grow() {
-    std::vector<EdgeKey> keys = std::move(keys_);
-    std::vector<uint32_t> vals = std::move(vals_);
-    keys_.assign(keys.size() * 2, EdgeKey{});
-    vals_.assign(keys.size() * 2, kEmpty);
-    size_ = 0;
-    for (size_t i = 0; i < keys.size(); ++i)
-      if (vals[i] != kEmpty) *try_emplace(keys[i]).first = vals[i];
-  }
-  std::vector<EdgeKey> keys_;
-  std::vector<uint32_t> vals_;
-  size_t size_ = 0;
-};
-
-struct PosHash {
-  size_t operator()(const Vec3& p) const {
-    auto bits = [](double d) {
-      d = d == 0 ? 0.0 : d;
-      uint64_t u;
-      std::memcpy(&u, &d, 8);
-      return u;
-    };
-    uint64_t x = bits(p.x) * 0x9E3779B97F4A7C15ULL;
-    x ^= bits(p.y) + 0x7F4A7C159E3779B9ULL + (x << 6) + (x >> 2);
-    x ^= bits(p.z) * 0xC2B2AE3D27D4EB4FULL + (x << 6) + (x >> 2);
-    return static_cast<size_t>(x ^ (x >> 31));
-  }
-};
-
-// One end of a segment t ∩ w.
-struct End {
-  uint32_t pid = kNone;
-  int8_t tedge = -1;  // on edge k (corner k -> k+1) of the target triangle, or -1 (a Y point)
-  int8_t wedge = -1;  // on edge k of the wall triangle, or -1 (an X point)
-};
-struct Segment {
-  uint32_t t, w;
-  End start, end;  // along n_t x n_w
-};
-
-// Points: target vertices, then wall vertices, then the new crossing points.
-struct Points {
-  const GeoMesh* target;
-  const GeoMesh* walls;
-  std::vector<Vec3> fresh;
-  std::vector<double> param;  // of a fresh point along its edge (lo -> hi)
-  uint32_t nt, nw;
-  const Vec3& operator[](uint32_t pid) const {
-    if (pid < nt) return target->points[pid];
-    if (pid < nt + nw) return walls->points[pid - nt];
-    return fresh[pid - nt - nw];
-  }
-  uint32_t size() const { return nt + nw + static_cast<uint32_t>(fresh.size()); }
-};
-
-// A point on the segment a -> b where the plane (o, n) crosses it.
-Vec3 crossing(const Vec3& a, const Vec3& b, const Vec3& o, const Vec3& n, double& lambda) {
-  double da = dot(n, a - o), db = dot(n, b - o);
-  lambda = da / (da - db);
-  lambda = std::min(1.0, std::max(0.0, lambda));
-  return a + (b - a) * lambda;
-}
-
-// Re-triangulates one cut triangle (target or wall) with CGAL's constrained
-// Delaunay triangulation and labels its faces by the segments' sides.
-class Retriangulator {
- public:
-  explicit Retriangulator(const Points& pts) : pts_(pts), vh_(pts.size(), CDT::Vertex_handle()) {}
-
-  struct Face {
-    std::array<uint32_t, 3> pid;  // oriented with the triangle's own normal
-    int label;
-  };
-
-  // The common cut: one segment from edge to edge splits the triangle into a
-  // triangle and a quad, whose diagonal is chosen as a Delaunay triangulation
-  // would (and only among diagonals that leave both halves turning the right
-  // way after rounding). Returns false, writing nothing, when the segment is
-  // not of that kind or no diagonal is valid: run() then triangulates.
-  bool run_one_segment(const std::array<uint32_t, 3>& corners, const std::array<std::vector<uint32_t>, 3>& on_edge,
-                       const std::vector<uint32_t>& inner, const std::vector<std::array<int, 4>>& segs,
-                       std::vector<Face>& faces, std::array<int, 3>& corner_label) {
-    if (segs.size() != 1 || !inner.empty()) return false;
-    // The boundary, counter-clockwise about the normal: c0, (e0), c1, (e1), c2, (e2).
-    std::array<uint32_t, 5> ring;
-    std::array<int, 5> corner_at;  // ring slot -> corner index, or -1
-    int n = 0;
-    for (int e = 0; e < 3; ++e) {
-      corner_at[n] = e;
-      ring[n++] = corners[e];
-      if (on_edge[e].size() > 1) return false;
-      for (uint32_t p : on_edge[e]) corner_at[n] = -1, ring[n++] = p;
-    }
-    if (n != 5) return false;
-    const uint32_t S = static_cast<uint32_t>(segs[0][0]), E = static_cast<uint32_t>(segs[0][1]);
-    int is = -1, ie = -1;
-    for (int i = 0; i < 5; ++i) is = ring[i] == S ? i : is, ie = ring[i] == E ? i : ie;
-    if (is < 0 || ie < 0) return false;
-    const Vec3 a = pts_[corners[0]], b = pts_[corners[1]], c = pts_[corners[2]];
-    Vec3 nrm = cross(b - a, c - a);
-    int k = 0;
-    for (int i = 1; i < 3; ++i)
-      if (std::abs(nrm[i]) > std::abs(nrm[k])) k = i;
-    const int u = (k + 1) % 3, v = (k + 2) % 3;
-    const CGAL::Orientation ccw = nrm[k] < 0 ? CGAL::RIGHT_TURN : CGAL::LEFT_TURN;
-    auto p2 = [&](uint32_t pid) { return P2(pts_[pid][u], pts_[pid][v]); };
-    auto turns = [&](uint32_t x, uint32_t y, uint32_t z) { return CGAL::orientation(p2(x), p2(y), p2(z)) == ccw; };
-    // Left of S -> E: the ring from E round to S; right: from S round to E.
-    size_t first = faces.size();
-    auto polygon = [&](int from, int to, int label) {
-      std::array<uint32_t, 4> q{};
-      int m = 0;
-      for (int i = from;; i = (i + 1) % 5) {
-        q[m++] = ring[i];
-        if (corner_at[i] >= 0) corner_label[corner_at[i]] = label;
-        if (i == to) break;
-      }
-      if (m == 3) {
-        if (!turns(q[0], q[1], q[2])) return false;
-        faces.push_back({{q[0], q[1], q[2]}, label});
-        return true;
-      }
-      bool d02 = turns(q[0], q[1], q[2]) && turns(q[0], q[2], q[3]);
-      bool d13 = turns(q[1], q[2], q[3]) && turns(q[1], q[3], q[0]);
-      if (d02 && d13) {  // both valid: the Delaunay one
-        CGAL::Oriented_side in = CGAL::side_of_oriented_circle(p2(q[0]), p2(q[1]), p2(q[2]), p2(q[3]));
-        d02 = ccw == CGAL::LEFT_TURN ? in != CGAL::ON_POSITIVE_SIDE : in != CGAL::ON_NEGATIVE_SIDE;
-      }
-      if (d02) {
-        faces.push_back({{q[0], q[1], q[2]}, label});
-        faces.push_back({{q[0], q[2], q[3]}, label});
-      } else if (d13) {
-        faces.push_back({{q[1], q[2], q[3]}, label});
-        faces.push_back({{q[1], q[3], q[0]}, label});
-      } else {
-        return false;
-      }
-      return true;
-    };
-    if (!polygon(ie, is, segs[0][2]) || !polygon(is, ie, segs[0][3])) {
-      faces.resize(first);
-      return false;
-    }
-    return true;
-  }
-  // corners: the polygon's pids, counter-clockwise about its normal (a
-  // triangle, or a wall facet's loop); on_edge[k]: pids on edge k (corner k
-  // -> k+1) in order from corner k; inner: pids inside; segs: (start, end,
-  // left label, right label) as seen from the polygon's outside (its normal).
-  // Fills faces and the label of the region at each corner.
-  void run(std::span<const uint32_t> corners, std::span<const std::vector<uint32_t>> on_edge,
-           const std::vector<uint32_t>& inner, const std::vector<std::array<int, 4>>& segs, std::vector<Face>& faces,
-           std::span<int> corner_label) {
-    const size_t nc = corners.size();
-    Vec3 n{0, 0, 0};
-    if (nc == 3) {
-      const Vec3 a = pts_[corners[0]], b = pts_[corners[1]], c = pts_[corners[2]];
-      n = cross(b - a, c - a);
-    } else {  // Newell's normal of the (planar) loop
-      for (size_t i = 0; i < nc; ++i) n = n + cross(pts_[corners[i]], pts_[corners[(i + 1) % nc]]);
-    }
-    int k = 0;
-    for (int i = 1; i < 3; ++i)
-      if (std::abs(n[i]) > std::abs(n[k])) k = i;
-    const bool flip = n[k] < 0;  // the projection on (k+1, k+2) mirrors the triangle
-    const int u = (k + 1) % 3, v = (k + 2) % 3;
-    cdt_.clear();
-    used_.clear();
-    auto add = [&](uint32_t pid) {
-      const Vec3& p = pts_[pid];
-      CDT::Vertex_handle h = cdt_.insert(P2(p[u], p[v]));
-      h->info() = pid;
-      vh_[pid] = h;
-      used_.push_back(pid);
-    };
-    for (uint32_t p : corners) add(p);
-    for (const auto& e : on_edge)
-      for (uint32_t p : e) add(p);
-    for (uint32_t p : inner) add(p);
-    if (cdt_.number_of_vertices() != used_.size()) special("two points of one cut face project onto one point");
-    // A constraint through another point is split there by the CDT: then it
-    // is no longer an edge, and the point lies on it after rounding.
-    auto constrain = [&](uint32_t p, uint32_t q) {
-      cdt_.insert_constraint(vh_[p], vh_[q]);
-      if (!cdt_.is_edge(vh_[p], vh_[q])) special("a cut segment passes through a point after rounding");
-    };
-    try {
-      for (size_t e = 0; e < nc; ++e) {
-        uint32_t prev = corners[e];
-        for (uint32_t p : on_edge[e]) {
-          constrain(prev, p);
-          prev = p;
-        }
-        constrain(prev, corners[(e + 1) % nc]);
-      }
-      for (const auto& s : segs) constrain(static_cast<uint32_t>(s[0]), static_cast<uint32_t>(s[1]));
-    } catch (const CDT::Intersection_of_constraints_exception&) {
-      special("cut segments cross after rounding");
-    }
-    // Segment lookup by its end points.
-    keys_.clear();
-    for (size_t i = 0; i < segs.size(); ++i) {
-      uint32_t p = static_cast<uint32_t>(segs[i][0]), q = static_cast<uint32_t>(segs[i][1]);
-      keys_.push_back({(static_cast<uint64_t>(std::min(p, q)) << 32) | std::max(p, q), i});
-    }
-    std::sort(keys_.begin(), keys_.end());
-
-    // Outside the triangle: reached from the infinite face without crossing a constraint.
-    for (auto f = cdt_.all_faces_begin(); f != cdt_.all_faces_end(); ++f) f->info() = -3;
-    stack_.clear();
-    CDT::Face_circulator fc = cdt_.incident_faces(cdt_.infinite_vertex()), done = fc;
-    do {
-      fc->info() = -2;
-      stack_.push_back(fc);
-    } while (++fc != done);
-    flood(-2);
-    int regions = 0;
-    region_label_.clear();
-    for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
-      if (f->info() != -3) continue;
-      f->info() = regions;
-      stack_.push_back(f);
-      flood(regions);
-      region_label_.push_back(INT32_MIN);
-      ++regions;
-    }
-    // Each region's label from the segments on its border.
-    for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
-      if (f->info() < 0) continue;
-      for (int i = 0; i < 3; ++i) {
-        if (!f->is_constrained(i)) continue;
-        uint32_t p = f->vertex(CDT::ccw(i))->info(), q = f->vertex(CDT::cw(i))->info();  // f is left of p -> q
-        uint64_t key = (static_cast<uint64_t>(std::min(p, q)) << 32) | std::max(p, q);
-        auto it = std::lower_bound(keys_.begin(), keys_.end(), std::make_pair(key, size_t{0}));
-        if (it == keys_.end() || it->first != key) continue;  // a border piece
-        const auto& s = segs[it->second];
-        bool left = (static_cast<uint32_t>(s[0]) == p) != flip;
-        int l = left ? s[2] : s[3];
-        int& r = region_label_[f->info()];
-        if (r == INT32_MIN) r = l;
-        else if (r != l) special("a cut face's sides disagree (rounding)");
-      }
-    }
-    for (int r : region_label_)
-      if (r == INT32_MIN) special("a cut face region has no segment on its border");
-    for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
-      if (f->info() < 0) continue;
-      Face o;
-      o.pid = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
-      if (flip) std::swap(o.pid[1], o.pid[2]);
-      o.label = region_label_[f->info()];
-      faces.push_back(o);
-    }
-    for (size_t i = 0; i < nc; ++i) {
-      corner_label[i] = INT32_MIN;
-      CDT::Face_circulator g = cdt_.incident_faces(vh_[corners[i]]), end = g;
-      do {
-        if (!cdt_.is_infinite(g) && g->info() >= 0) {
-          corner_label[i] = region_label_[g->info()];
-          break;
-        }
-      } while (++g != end);
-    }
-    for (uint32_t p : used_) vh_[p] = CDT::Vertex_handle();
-  }
-
- private:
-  void flood(int mark) {
-    while (!stack_.empty()) {
-      CDT::Face_handle f = stack_.back();
-      stack_.pop_back();
-      for (int i = 0; i < 3; ++i) {
-        if (f->is_constrained(i)) continue;
-        CDT::Face_handle g = f->neighbor(i);
-        if (g->info() != -3) continue;
-        g->info() = mark;
-        stack_.push_back(g);
-      }
-    }
-  }
-  const Points& pts_;
-  std::vector<CDT::Vertex_handle> vh_;
-  std::vector<uint32_t> used_;
-  std::vector<std::pair<uint64_t, size_t>> keys_;
-  std::vector<CDT::Face_handle> stack_;
-  std::vector<int> region_label_;
-  CDT cdt_;
-};
-
-// Vertex-connected components of the triangles not in `skip`.
-struct Components {
-  std::vector<uint32_t> parent;
-  uint32_t find(uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  Components(const GeoMesh& g, const std::vector<char>& skip) : parent(g.tris.size()) {
-    std::iota(parent.begin(), parent.end(), 0);
-    std::vector<uint32_t> at(g.points.size(), kNone);
-    for (uint32_t t = 0; t < g.tris.size(); ++t) {
-      if (skip[t]) continue;
-      for (uint32_t v : g.tris[t]) {
-        if (at[v] == kNone) {
-          at[v] = t;
-        } else {
-          uint32_t x = find(at[v]), y = find(t);
-          if (x != y) parent[std::max(x, y)] = std::min(x, y);
-        }
-      }
-    }
-  }
-};
-
-// A fixed set of directions no mesh is likely to align with.
-const Vec3 kRayDirs[4] = {{0.5773502691896258, 0.5773719, 0.5772986},
-                          {-0.2672612419124244, 0.8017837257372732, 0.5345224838248488},
-                          {0.7071067811865476, -0.0001234, -0.7071067811865475},
-                          {-0.4082482904638631, -0.4082482904638630, 0.8164965809277260}};
-
-// Moeller-Trumbore with the barycentrics, for the rare untouched components.
-bool ray_tri(Vec3 o, Vec3 d, Vec3 a, Vec3 b, Vec3 c, double& t, double& u, double& v) {
-  Vec3 e1 = b - a, e2 = c - a, pv = cross(d, e2);
-  double det = dot(e1, pv);
-  if (std::abs(det) < 1e-300) return false;
-  double inv = 1 / det;
-  Vec3 tv = o - a;
-  u = dot(tv, pv) * inv;
-  if (u < 0 || u > 1) return false;
-  Vec3 qv = cross(tv, e1);
-  v = dot(d, qv) * inv;
-  if (v < 0 || u + v > 1) return false;
-  t = dot(e2, qv) * inv;
-  return t > 0;
-}
-bool near_border(double u, double v) { return u < 1e-9 || v < 1e-9 || u + v > 1 - 1e-9; }
-
-// The cell containing p (cell_count: none), by the nearest wall a ray meets.
-int cell_at(const Walls& walls, Vec3 p) {
-  const GeoMesh& g = walls.mesh;
-  for (const Vec3& d : kRayDirs) {
-    double best = 1e300;
-    int bw = -1;
-    bool clear = true;
-    for (uint32_t w = 0; w < g.tris.size() && clear; ++w) {
-      double t, u, v;
-      const auto& tr = g.tris[w];
-      if (!ray_tri(p, d, g.points[tr[0]], g.points[tr[1]], g.points[tr[2]], t, u, v)) continue;
-      if (near_border(u, v) || std::abs(t - best) <= 1e-9 * std::max(t, best)) clear = false;
-      if (t < best) best = t, bw = static_cast<int>(w);
-    }
-    if (!clear) continue;
-    if (bw < 0) return walls.cell_count;
-    const auto& tr = g.tris[bw];
-    int s = orient(g.points[tr[0]], g.points[tr[1]], g.points[tr[2]], p);
-    if (s == 0) special("a target point lies on a crack wall");
-    int c = walls.cells[bw][s > 0 ? 1 : 0];
-    return c < 0 ? walls.cell_count : c;
-  }
-  special("no clear ray from an uncut target part to the crack walls");
-}
-
-// Whether p is inside the closed target, by ray parity.
-bool inside_target(const GeoMesh& g, Vec3 p) {
-  for (const Vec3& d : kRayDirs) {
-    int hits = 0;
-    bool clear = true;
-    for (const auto& tr : g.tris) {
-      double t, u, v;
-      if (!ray_tri(p, d, g.points[tr[0]], g.points[tr[1]], g.points[tr[2]], t, u, v)) continue;
-      if (near_border(u, v)) {
-        clear = false;
-        break;
-      }
-      ++hits;
-    }
-    if (clear) return hits % 2 == 1;
-  }
-  special("no clear ray from an uncut crack wall to the target");
-}
-
-}  // namespace
-
-namespace {
-
-// Facets grown over the triangles `member` marks, joined where `twin`
-// (3 t + k -> 3 u + j, or UINT32_MAX) allows: from the lowest free triangle,
-// breadth first, a neighbour across a twin edge joins when its third corner
-// is new to the facet. So a facet is a tree of triangles, a disk whose
-// corners all lie on its boundary, one simple loop; a triangle whose corner
-// is already there (a fan closing, a loop of cracks round a vertex) starts
-// another facet.
-template <class Twin>
-void grow_facets(const GeoMesh& g, const std::vector<uint8_t>& member, Twin&& twin, Facets& out) {
-  out.list.clear();
-  out.of.assign(g.tris.size(), UINT32_MAX);
-  out.slot.resize(g.tris.size());
-  std::vector<uint32_t> stamp(g.points.size(), UINT32_MAX);  // the facet a point is a corner of
-  std::vector<uint32_t> queue;
-  std::vector<uint32_t> joined;                // triangle edges inside the facet
-  std::vector<std::array<uint32_t, 3>> bound;  // (from, to, 3 t + k)
-  for (uint32_t t0 = 0; t0 < g.tris.size(); ++t0) {
-    if (!member[t0] || out.of[t0] != UINT32_MAX) continue;
-    const uint32_t id = static_cast<uint32_t>(out.list.size());
-    Facets::Facet f;
-    queue.assign(1, t0);
-    joined.clear();
-    out.of[t0] = id;
-    for (uint32_t v : g.tris[t0]) stamp[v] = id;
-    for (size_t qi = 0; qi < queue.size(); ++qi) {
-      const uint32_t q = queue[qi];
-      for (int k = 0; k < 3; ++k) {
-        const uint32_t uj = twin(3 * q + static_cast<uint32_t>(k));
-        if (uj == UINT32_MAX) continue;
-        const uint32_t u = uj / 3, far = g.tris[u][(uj % 3 + 2) % 3];
-        if (!member[u] || out.of[u] != UINT32_MAX || stamp[far] == id) continue;
-        out.of[u] = id;
-        stamp[far] = id;
-        joined.push_back(3 * q + static_cast<uint32_t>(k));
-        joined.push_back(uj);
-        queue.push_back(u);
-      }
-    }
-    std::sort(queue.begin(), queue.end());
-    f.tris = queue;
-    if (f.tris.size() == 1) {
-      out.slot[t0] = {0, 1, 2};
-      f.loop = {g.tris[t0][0], g.tris[t0][1], g.tris[t0][2]};
-      out.list.push_back(std::move(f));
-      continue;
-    }
-    std::sort(joined.begin(), joined.end());
-    bound.clear();
-    for (uint32_t t : f.tris) {
-      out.slot[t] = {-1, -1, -1};
-      for (uint32_t k = 0; k < 3; ++k)
-        if (!std::binary_search(joined.begin(), joined.end(), 3 * t + k))
-          bound.push_back({g.tris[t][k], g.tris[t][(k + 1) % 3], 3 * t + k});
-    }
-    std::sort(bound.begin(), bound.end());  // one edge from each corner: a simple loop
-    const std::array<uint32_t, 3>* e = &bound[0];
-    do {
-      out.slot[(*e)[2] / 3][(*e)[2] % 3] = static_cast<int32_t>(f.loop.size());
-      f.loop.push_back((*e)[0]);
-      e = &*std::lower_bound(bound.begin(), bound.end(), std::array<uint32_t, 3>{(*e)[1], 0, 0});
-    } while (e != &bound[0] && f.loop.size() <= bound.size());
-    out.list.push_back(std::move(f));
-  }
-}
-
-// Per directed edge (a << 32 | b), sorted, with its triangle edge 3 t + k.
-std::vector<std::pair<uint64_t, uint32_t>> half_edges(const GeoMesh& g) {
-  std::vector<std::pair<uint64_t, uint32_t>> half;
-  half.reserve(3 * g.tris.size());
-  for (uint32_t t = 0; t < g.tris.size(); ++t)
-    for (int k = 0; k < 3; ++k)
-      half.emplace_back((static_cast<uint64_t>(g.tris[t][k]) << 32) | g.tris[t][(k + 1) % 3], 3 * t + k);
-  std::sort(half.begin(), half.end());
-  return half;
-}
-
-// Per triangle edge: the one triangle edge on it the other way when exactly
-// two triangles hold it, and `join(t, k, u, j)` says so (the edge is t's
-// corner k -> k+1, u's corner j -> j+1); else UINT32_MAX.
-template <class Join>
-std::vector<uint32_t> twins_where(const GeoMesh& g, Join&& join) {
-  auto half = half_edges(g);
-  std::vector<uint32_t> twin(half.size(), UINT32_MAX);
-  auto count = [&](uint64_t key) {
-    auto r = std::equal_range(half.begin(), half.end(), std::make_pair(key, 0u),
-                              [](const auto& x, const auto& y) { return x.first < y.first; });
-    return std::make_pair(r.first, r.second - r.first);
-  };
-  for (size_t i = 0; i < half.size(); ++i) {
-    uint32_t a = static_cast<uint32_t>(half[i].first >> 32), b = static_cast<uint32_t>(half[i].first);
-    auto [same, ns] = count(half[i].first);
-    auto [other, no] = count((static_cast<uint64_t>(b) << 32) | a);
-    if (ns != 1 || no != 1) continue;
-    uint32_t tk = half[i].second, uj = other->second;
-    if (join(tk / 3, static_cast<int>(tk % 3), uj / 3, static_cast<int>(uj % 3))) twin[tk] = uj;
-  }
-  return twin;
-}
-
-}  // namespace
-
-void find_facets(Walls& walls) {
-  const GeoMesh& g = walls.mesh;
-  const std::vector<Vec3>& pp = g.points;  // in pattern space
-  // Joined across an edge held by exactly two triangles, opposite ways, with
-  // the same cells, whose four corners are coplanar in pattern space.
-  std::vector<uint32_t> twin = twins_where(g, [&](uint32_t t, int k, uint32_t u, int j) {
-    if (walls.cells[u] != walls.cells[t]) return false;
-    const auto &a = g.tris[t], &b = g.tris[u];
-    return orient(pp[a[k]], pp[a[(k + 1) % 3]], pp[a[(k + 2) % 3]], pp[b[(j + 2) % 3]]) == 0;
-  });
-  auto facets = std::make_shared<Facets>();
-  grow_facets(g, std::vector<uint8_t>(g.tris.size(), 1), [&](uint32_t tk) { return twin[tk]; }, *facets);
-  walls.facets = std::move(facets);
-}
 
 std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed, bool caps, const Walls& walls,
                                       const JoinTest& joins, unsigned threads, OnePassTimings* timings,
@@ -703,37 +119,52 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     for (uint32_t w = 0; w < W.tris.size(); ++w) for_cells(wbox[w], [&](size_t c) { clist[fill[c]++] = w; });
   }
   const Box all{{wlo[0], wlo[1], wlo[2]}, {whi[0], whi[1], whi[2]}};
+  // Runs of target triangles over the workers, their pairs joined in order.
+  const uint32_t tri_run = 512;
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> run_pairs((target.tris.size() + tri_run - 1) / tri_run);
+  std::vector<std::vector<uint32_t>> stamps(worker_count(threads));
+  parallel_for(run_pairs.size(), threads, [&](size_t r, unsigned worker) {
+    std::vector<uint32_t>& stamp = stamps[worker];
+    if (stamp.empty()) stamp.assign(W.tris.size(), UINT32_MAX);
+    std::vector<uint32_t> mine;
+    const uint32_t end = static_cast<uint32_t>(std::min<size_t>(target.tris.size(), (r + 1) * size_t{tri_run}));
+    for (uint32_t t = static_cast<uint32_t>(r) * tri_run; t < end; ++t) {
+      Box b = tri_box(target, t);
+      if (!meet(b, all)) continue;
+      mine.clear();
+      for_cells(b, [&](size_t c) {
+        for (uint32_t i = cstart[c]; i < cstart[c + 1]; ++i) {
+          uint32_t w = clist[i];
+          if (stamp[w] == t) continue;
+          stamp[w] = t;
+          if (meet(b, wbox[w])) mine.push_back(w);
+        }
+      });
+      std::sort(mine.begin(), mine.end());  // pairs by (t, w): deterministic
+      for (uint32_t w : mine) run_pairs[r].emplace_back(t, w);
+    }
+  });
   std::vector<std::pair<uint32_t, uint32_t>> pairs;
-  std::vector<uint32_t> stamp(W.tris.size(), UINT32_MAX), mine;
-  for (uint32_t t = 0; t < target.tris.size(); ++t) {
-    Box b = tri_box(target, t);
-    if (!meet(b, all)) continue;
-    mine.clear();
-    for_cells(b, [&](size_t c) {
-      for (uint32_t i = cstart[c]; i < cstart[c + 1]; ++i) {
-        uint32_t w = clist[i];
-        if (stamp[w] == t) continue;
-        stamp[w] = t;
-        if (meet(b, wbox[w])) mine.push_back(w);
-      }
-    });
-    std::sort(mine.begin(), mine.end());  // pairs by (t, w): deterministic
-    for (uint32_t w : mine) pairs.emplace_back(t, w);
+  {
+    size_t n = 0;
+    for (const auto& rp : run_pairs) n += rp.size();
+    pairs.reserve(n);
+    for (const auto& rp : run_pairs) pairs.insert(pairs.end(), rp.begin(), rp.end());
   }
   C.pairs = pairs.size();
-  T.select += secs(t0);
+  T.select += secs_since(t0);
 
   // 2. Segments t ∩ w and their end points, by exact predicates.
   auto t1 = Clock::now();
   Points pts{&target, &W, {}, {}, static_cast<uint32_t>(target.points.size()), static_cast<uint32_t>(W.points.size())};
-  EdgeMap xcache(pairs.size()), ycache(pairs.size());  // (target edge, wall) / (wall edge, target) -> point
-  std::unordered_set<Vec3, PosHash> fresh_at;
+  std::unique_ptr<FreshSet> fresh_at;  // once the points' number is known
   std::vector<Segment> segs;
   auto fresh_point = [&](Vec3 p, double lambda, const Vec3* corners_a, const Vec3* corners_b) {
     for (int k = 0; k < 3; ++k)
       if (p == corners_a[k] || p == corners_b[k]) special("a crossing point rounds onto a vertex");
-    if (!fresh_at.insert(p).second) special("two crossing points round to one position");
     pts.fresh.push_back(p);
+    if (!fresh_at->insert(static_cast<uint32_t>(pts.fresh.size() - 1)))
+      special("two crossing points round to one position");
     pts.param.push_back(lambda);
     return pts.nt + pts.nw + static_cast<uint32_t>(pts.fresh.size() - 1);
   };
@@ -762,13 +193,15 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
       const Vec3 P[3] = {target.points[tt[0]], target.points[tt[1]], target.points[tt[2]]};
       const Vec3 Q[3] = {W.points[wt[0]], W.points[wt[1]], W.points[wt[2]]};
       int sT[3], sW[3];
+      const PlaneSide wall_plane(Q[0], Q[1], Q[2]);
       for (int i = 0; i < 3; ++i) {
-        sT[i] = orient(Q[0], Q[1], Q[2], P[i]);
+        sT[i] = wall_plane(P[i]);
         if (sT[i] == 0) special("a target vertex lies on a crack wall's plane");
       }
       if (sT[0] == sT[1] && sT[1] == sT[2]) continue;
+      const PlaneSide target_plane(P[0], P[1], P[2]);
       for (int j = 0; j < 3; ++j) {
-        sW[j] = orient(P[0], P[1], P[2], Q[j]);
+        sW[j] = target_plane(Q[j]);
         if (sW[j] == 0) special("a crack wall's vertex lies on a target triangle's plane");
       }
       if (sW[0] == sW[1] && sW[1] == sW[2]) continue;
@@ -805,6 +238,13 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     }
   });
   // Then in pair order: one id per point, and the segments.
+  size_t ncuts = 0;
+  for (const auto& in_run : cuts) ncuts += in_run.size();
+  EdgeMap xcache(2 * ncuts), ycache(2 * ncuts);  // (target edge, wall) / (wall edge, target) -> point
+  segs.reserve(ncuts);
+  pts.fresh.reserve(2 * ncuts);
+  pts.param.reserve(2 * ncuts);
+  fresh_at = std::make_unique<FreshSet>(pts.fresh, 2 * ncuts);
   for (const auto& in_run : cuts)
     for (const Cut& cut : in_run) {
       auto [t, w] = pairs[cut.pair];
@@ -825,7 +265,7 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     }
   C.segments = segs.size();
   C.new_points = pts.fresh.size();
-  T.intersect += secs(t1);
+  T.intersect += secs_since(t1);
 
   // 3. Target facets: the cut triangles joined across a coplanar edge that a
   // crack crosses (and `joins` allows). Each is cut as one polygon, so the
@@ -914,24 +354,35 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   const size_t target_tasks = tasks.size();
   if (caps) add_tasks(true, [&](const Segment& sg) { return WF.of[sg.w]; });
   std::vector<std::unique_ptr<Retriangulator>> workers(worker_count(threads));
+  struct Scratch {  // per worker, kept from task to task (their room with them)
+    std::vector<std::vector<uint32_t>> on_edge;
+    std::vector<uint32_t> inner, corners;
+    std::vector<std::array<int, 4>> sides, raw;
+    std::vector<std::pair<uint32_t, uint32_t>> end_tri, from_dropped;
+  };
+  std::vector<Scratch> scratch(workers.size());
   std::vector<size_t> cost(tasks.size());  // a wall's triangulation grows with its points
   for (size_t i = 0; i < tasks.size(); ++i) cost[i] = (tasks[i].end - tasks[i].begin) * (tasks[i].wall ? 4 : 1);
   parallel_for_costliest_first(cost, threads, [&](size_t ti, unsigned worker) {
     auto& retri = workers[worker];
     if (!retri) retri = std::make_unique<Retriangulator>(pts);
     Task& task = tasks[ti];
-    std::vector<std::vector<uint32_t>> on_edge;
-    std::vector<uint32_t> inner;
-    std::vector<std::array<int, 4>> sides;
-    std::vector<std::pair<uint32_t, uint32_t>> end_tri;  // (kept crossing point, the target triangle it lies in)
+    Scratch& sc = scratch[worker];
+    std::vector<std::vector<uint32_t>>& on_edge = sc.on_edge;
+    std::vector<uint32_t>& inner = sc.inner;
+    std::vector<std::array<int, 4>>& sides = sc.sides;
+    std::vector<std::pair<uint32_t, uint32_t>>& end_tri = sc.end_tri;  // (kept crossing point, the target triangle it lies in)
+    inner.clear(), sides.clear(), end_tri.clear();
     // The task's points (on the polygon's edge k, in order from corner k, or
     // inside) and its segments with the labels left and right of them, the
     // segments through dropped points joined. `slot`: the polygon edge an
     // end lies on, or -1.
     auto gather = [&](const Task& tk, std::span<const uint32_t> ids, auto&& slot, auto&& labels) {
-      on_edge.assign(ids.size(), {});
-      std::vector<std::array<int, 4>> raw;
-      std::vector<std::pair<uint32_t, uint32_t>> from_dropped;  // (dropped start pid, raw index)
+      on_edge.resize(ids.size());
+      for (auto& e : on_edge) e.clear();
+      std::vector<std::array<int, 4>>& raw = sc.raw;
+      std::vector<std::pair<uint32_t, uint32_t>>& from_dropped = sc.from_dropped;  // (dropped start pid, raw index)
+      raw.clear(), from_dropped.clear();
       for (size_t s = tk.begin; s < tk.end; ++s) {
         const Segment& sg = segs[order[s]];
         for (const End* e : {&sg.start, &sg.end}) {
@@ -949,7 +400,7 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
       inner.erase(std::unique(inner.begin(), inner.end()), inner.end());
       for (size_t e = 0; e < ids.size(); ++e) sort_edge(on_edge[e], ids[e] > ids[(e + 1) % ids.size()]);
       if (from_dropped.empty()) {
-        sides = std::move(raw);
+        sides.swap(raw);
         return;
       }
       std::sort(from_dropped.begin(), from_dropped.end());
@@ -976,7 +427,8 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     };
     // The polygon's points as pids (wall points follow the target's).
     auto run = [&](const Facets::Facet& fc, uint32_t offset) {
-      std::vector<uint32_t> corners(fc.loop.size());
+      std::vector<uint32_t>& corners = sc.corners;
+      corners.resize(fc.loop.size());
       for (size_t i = 0; i < corners.size(); ++i) corners[i] = fc.loop[i] + offset;
       task.corner_label.resize(corners.size());
       retri->run(corners, on_edge, inner, sides, task.faces, task.corner_label);
@@ -992,11 +444,9 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
           });
       if (fc.loop.size() == 3) {
         std::array<uint32_t, 3> tri{fc.loop[0], fc.loop[1], fc.loop[2]};
-        std::array<std::vector<uint32_t>, 3> edges3{std::move(on_edge[0]), std::move(on_edge[1]),
-                                                    std::move(on_edge[2])};
         std::array<int, 3> corner3;
-        if (!retri->run_one_segment(tri, edges3, inner, sides, task.faces, corner3))
-          retri->run(tri, edges3, inner, sides, task.faces, corner3);
+        if (!retri->run_one_segment(tri, on_edge, inner, sides, task.faces, corner3))
+          retri->run(tri, on_edge, inner, sides, task.faces, corner3);
         task.corner_label.assign(corner3.begin(), corner3.end());
       } else {
         run(fc, 0);
@@ -1058,7 +508,7 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   C.cut_target = std::count(touched.begin(), touched.end(), 1);
   C.target_facets = target_tasks;
   C.cut_walls = std::count(wall_touched.begin(), wall_touched.end(), 1);
-  T.triangulate += secs(t2);
+  T.triangulate += secs_since(t2);
 
   // 4. Untouched target triangles and walls: the cell (inside/outside) of a
   // labelled vertex of their component, else one ray per component.
@@ -1067,7 +517,7 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
   // vertices agree on, else `unlabelled(first triangle of the component)`.
   auto label_uncut = [&](const GeoMesh& g, const std::vector<char>& cut, const std::vector<int>& vertex_label,
                          auto&& unlabelled) {
-    Components comp(g, cut);
+    UnionFind comp = components(g, cut);
     std::vector<int> root_label(g.tris.size(), INT32_MIN), label(g.tris.size(), INT32_MIN);
     for (uint32_t t = 0; t < g.tris.size(); ++t) {
       if (cut[t]) continue;
@@ -1096,7 +546,7 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     });
     for (uint32_t w = 0; w < W.tris.size(); ++w) wall_inside[w] = wl[w] == 1;
   }
-  T.label += secs(t3);
+  T.label += secs_since(t3);
 
   // 5. Parts, one per cell (and the rest), welded by point id = by position.
   auto t4 = Clock::now();
@@ -1152,7 +602,7 @@ std::vector<SplitPart> split_by_walls(const GeoMesh& target, bool target_closed,
     for (uint32_t id : seen) local[id] = kNone;
     out.push_back(std::move(p));
   }
-  T.assemble += secs(t4);
+  T.assemble += secs_since(t4);
   return out;
 }
 
