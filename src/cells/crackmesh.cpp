@@ -209,25 +209,27 @@ LoftedPattern loft_cells(const CellsDoc& d, const std::string& file, bool straig
       out.cap_triangles += tris.size();
     }
     v.count = out.triangles.size() - v.first;
-    // Volume and centroid by the divergence theorem, about a point of the
-    // volume's own (less cancellation than about the origin).
-    Vec3 ref = out.vertices[out.triangles[v.first][0]];
-    double vol = 0;
-    Vec3 cen;
-    for (size_t t = v.first; t < v.first + v.count; ++t) {
-      const Vec3 a = out.vertices[out.triangles[t][0]] - ref, b = out.vertices[out.triangles[t][1]] - ref,
-                 c = out.vertices[out.triangles[t][2]] - ref;
-      double w = dot(a, cross(b, c)) / 6.0;
-      vol += w;
-      cen += (a + b + c) * (w / 4.0);
-    }
-    if (!(vol > 0))
-      fail_input(file, "cell " + std::to_string(cell.id) + ": its volume is not positive (" + std::to_string(vol) + ")");
-    v.volume = vol;
-    v.centroid = cen / vol + ref;
+    measure_volume(out, v);
+    if (!(v.volume > 0))
+      fail_input(file, "cell " + std::to_string(cell.id) + ": its volume is not positive (" + std::to_string(v.volume) + ")");
     out.volumes.push_back(std::move(v));
   }
   return out;
+}
+
+void measure_volume(const LoftedPattern& p, LoftedPattern::Volume& v) {
+  const Vec3 ref = p.vertices[p.triangles[v.first][0]];
+  double vol = 0;
+  Vec3 cen;
+  for (size_t t = v.first; t < v.first + v.count; ++t) {
+    const Vec3 a = p.vertices[p.triangles[t][0]] - ref, b = p.vertices[p.triangles[t][1]] - ref,
+               c = p.vertices[p.triangles[t][2]] - ref;
+    double w = dot(a, cross(b, c)) / 6.0;
+    vol += w;
+    cen += (a + b + c) * (w / 4.0);
+  }
+  v.volume = vol;
+  v.centroid = cen / vol + ref;
 }
 
 std::string pattern_obj_bytes(const LoftedPattern& p, const std::vector<std::string>& header) {
@@ -513,6 +515,7 @@ MeshedPattern mesh_pattern(const CellsDoc& d, const std::string& file, const Mes
                   best.lp.wall_triangles, o.wall_budget, best.simp.tolerance);
     best.budget_warning = buf;
   }
+  best.lp = roughen_walls(best.lp, o.roughness, o.wall_budget, &best.rough);
   return best;
 }
 
@@ -541,6 +544,7 @@ Pattern pattern_of(const MeshedPattern& m, const CellsDoc& d) {
   p.impact_uv = {uv[0].get<double>(), uv[1].get<double>()};
   p.depth = d.depth;
   for (const CellsLayer& L : d.layers) p.layer_depths.push_back(L.depth);
+  p.levels_z = lp.level_z;
   if (d.has_grid) p.grid_w = d.grid_w, p.grid_h = d.grid_h;
   p.wall_triangles = static_cast<long long>(lp.wall_triangles);
   for (const LoftedPattern::Volume& lv : lp.volumes) {
@@ -582,11 +586,16 @@ void run_crackmesh(const MeshOptions& o) {
     fail_usage("--simplify: the tolerance must be a finite number >= 0 (grid units)");
   if (o.walls != "auto" && o.walls != "loft" && o.walls != "straight")
     fail_usage("--walls: \"" + o.walls + "\" is not auto, loft or straight");
+  if (!(o.roughness.amplitude >= 0) || !std::isfinite(o.roughness.amplitude))
+    fail_usage("--roughness: the amplitude must be a finite number >= 0 (pattern units)");
+  if (!(o.roughness.scale > 0) || !std::isfinite(o.roughness.scale))
+    fail_usage("--roughness-scale: the scale must be a finite number > 0 (pattern units)");
 
   MeshParams params;
   params.walls = o.walls;
   params.simplify = o.simplify;
   params.wall_budget = o.wall_budget;
+  params.roughness = o.roughness;
   MeshedPattern best = mesh_pattern(d, file, params);
   if (!o.quiet) {
     if (!best.warning.empty()) std::fprintf(stderr, "crackmesh: warning: %s: %s\n", file.c_str(), best.warning.c_str());
@@ -638,6 +647,14 @@ void run_crackmesh(const MeshOptions& o) {
                     {"points_after", static_cast<long long>(simp.points_after)},
                     {"refused", static_cast<long long>(simp.refused)},
                     {"max_deviation", simp.max_deviation}};
+  if (o.roughness.amplitude > 0)  // absent: flat walls (the pattern as before roughness existed)
+    pj["roughness"] = {{"amplitude", o.roughness.amplitude},
+                       {"scale", o.roughness.scale},
+                       {"seed", o.roughness.seed},
+                       {"splits", static_cast<long long>(best.rough.splits)},
+                       {"displaced", static_cast<long long>(best.rough.displaced)},
+                       {"max_displacement", best.rough.max_displacement},
+                       {"reduced_volumes", static_cast<long long>(best.rough.reduced_volumes)}};
   if (!o.debug_png.empty()) draw_pattern_png(lp, o.debug_png);
   write_pattern(lp, std::move(pj), header, o.output, json_path);
 }

@@ -150,6 +150,8 @@ Pattern read_pattern(const std::string& pattern_json) {
   if (!(p.depth > 0)) fail_input(file, "depth: must be positive");
   for (const Json& d : need_array(j, "layer_depths", file)) p.layer_depths.push_back(as_number(d, file, "layer_depths[]"));
   if (p.layer_depths.empty()) fail_input(file, "layer_depths: empty");
+  if (j.contains("levels_z"))
+    for (const Json& z : need_array(j, "levels_z", file)) p.levels_z.push_back(as_number(z, file, "levels_z[]"));
   if (j.contains("grid")) {
     const Json& g = need_array(j, "grid", file);
     if (g.size() != 2) fail_input(file, "grid: expected [W, H]");

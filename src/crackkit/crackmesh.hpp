@@ -10,6 +10,7 @@
 
 #include "crackkit/json.hpp"
 #include "crackkit/pattern.hpp"
+#include "crackkit/roughness.hpp"
 #include "crackkit/simplify.hpp"
 #include "crackkit/vec.hpp"
 #include "crackkit/volumize.hpp"
@@ -40,6 +41,10 @@ struct LoftedPattern {
   size_t wall_triangles = 0, cap_triangles = 0, unique_wall_triangles = 0;
 };
 
+// A volume's volume and centroid from its triangles (divergence theorem,
+// about a corner of its own: less cancellation than about the origin).
+void measure_volume(const LoftedPattern& p, LoftedPattern::Volume& v);
+
 // Grid (PSLG) space -> pattern space, as crackmesh applies it.
 Vec2 to_pattern_xy(const CellsDoc& d, Vec2 grid);
 
@@ -67,6 +72,9 @@ struct MeshParams {
   std::string walls = "auto";
   double simplify = kDefaultSimplify;       // grid units; 0 = none
   size_t wall_budget = kDefaultWallBudget;  // 0 = none: coarser tolerances (up to 4x) while over it
+  // Relief on the shared walls of the pattern kept (crackkit/roughness.hpp),
+  // within the wall budget; amplitude 0 = flat walls.
+  Roughness roughness{kDefaultRoughness, kDefaultRoughnessScale, 1};
 };
 struct MeshedPattern {
   LoftedPattern lp;
@@ -76,6 +84,7 @@ struct MeshedPattern {
   std::string warning;          // the same for a user (the tool prints it)
   std::string budget_warning;   // "" or: still over the wall budget at the coarsest tolerance
   SimplifyStats simp;
+  RoughnessStats rough;
 };
 // Throws Error (BadInput naming `file`, Usage for bad parameters).
 MeshedPattern mesh_pattern(const CellsDoc& d, const std::string& file, const MeshParams& params);
@@ -99,6 +108,7 @@ struct MeshOptions {
   // Most wall triangles (as the OBJ counts them) a pattern may have before
   // coarser tolerances are tried; 0 = no budget.
   size_t wall_budget = kDefaultWallBudget;
+  Roughness roughness{kDefaultRoughness, kDefaultRoughnessScale, 1};  // amplitude 0 = off
   bool quiet = false;
 };
 void run_crackmesh(const MeshOptions& o);

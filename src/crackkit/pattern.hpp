@@ -32,6 +32,10 @@ struct Pattern {
   Vec2 impact_uv;        // impact in texture (u, v), [0,1]^2
   double depth = 0;      // slab depth (pattern units)
   std::vector<double> layer_depths;
+  // z of each ring level the walls were lofted through, surface first (PATTERN.json
+  // levels_z; empty when not given). Rough walls have vertices between levels:
+  // fracture's lift of the top band takes the band from here.
+  std::vector<double> levels_z;
   Bounds extent;         // pattern-space bounding box of all volumes
   std::vector<PatternVolume> volumes;
   std::string obj;             // the OBJ, resolved against PATTERN.json's folder

@@ -210,13 +210,20 @@ Placement place(TargetBounds target_bounds, RayFn ray, const Pattern& pattern, c
   if (!(pdepth > 0)) pdepth = zmax - zmin;
   if (!(pdepth > 0)) fail_input(pattern.path, "the pattern has no depth");
   pl.scale_z = depth_world / pdepth;
-  // Lift the top band (above the second-highest vertex level) so the volumes
-  // stick out of the surface by a quarter of the pattern width.
+  // Lift the top band (above the second level: the pattern's levels_z, else
+  // the second-highest vertex z) so the volumes stick out of the surface by a
+  // quarter of the pattern width. Rough walls have vertices between levels;
+  // every triangle lies between two levels, so the band's map stays affine
+  // on each.
   double znext = -1e300;
   double tol = 1e-9 * std::max(1.0, std::abs(zmax - zmin));
-  for (const auto& v : pattern.volumes)
-    for (const Vec3& p : v.mesh.positions)
-      if (p.z < zmax - tol) znext = std::max(znext, p.z);
+  if (pattern.levels_z.size() >= 2 && pattern.levels_z[1] < zmax - tol) {
+    znext = pattern.levels_z[1];
+  } else {
+    for (const auto& v : pattern.volumes)
+      for (const Vec3& p : v.mesh.positions)
+        if (p.z < zmax - tol) znext = std::max(znext, p.z);
+  }
   if (znext > -1e300) {
     pl.lift_top = zmax;
     pl.lift_below = znext;

@@ -27,6 +27,18 @@ int main(int argc, char** argv) {
                  "Most wall triangles a pattern may have: over it, tolerances up to 4x --simplify are tried and the "
                  "first pattern within budget is written; 0 = no budget")
       ->capture_default_str();
+  app.add_option("--roughness", o.roughness.amplitude,
+                 "Relief of the crack walls two volumes share: the largest displacement off the wall, in pattern "
+                 "units (1 = the grid's width), within the wall budget and never making a volume cross itself; "
+                 "0 = flat walls")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  app.add_option("--roughness-scale", o.roughness.scale,
+                 "Wavelength of the relief's coarsest octave, pattern units (walls are refined down to half of it "
+                 "where the budget allows)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--roughness-seed", o.roughness.seed, "Seed of the relief's noise")->capture_default_str();
   app.add_flag("--library", o.library, "Write library.json (crackkit.library) over the PATTERN.json files given");
   app.add_option("--debug-png", o.debug_png, "Also draw an exploded view of the volumes into this PNG");
   return tool.run(argc, argv, [&] {

@@ -1,0 +1,54 @@
+// Rough crack surfaces (src/cells/roughness.cpp): the lofted walls of a
+// crack pattern, flat between two levels (a grid path lofted through the
+// layers, then simplified), get seeded relief at a chosen scale, so that up
+// close they no longer read as extruded pixels (docs/crackmesh.md,
+// "Roughness").
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+namespace crackkit {
+
+struct LoftedPattern;  // crackkit/crackmesh.hpp
+
+// Lengths in pattern units (one unit = the grid's width), so a pattern grown
+// on a coarser grid (fracture's in-process growth) gets the same relief as
+// the library's.
+struct Roughness {
+  double amplitude = 0;  // largest displacement off the wall; 0 = off (the pattern unchanged, bit for bit)
+  double scale = 0.025;  // wavelength of the relief's coarsest octave
+  uint64_t seed = 1;
+};
+inline constexpr double kDefaultRoughness = 0.003;
+inline constexpr double kDefaultRoughnessScale = 0.025;
+
+struct RoughnessStats {
+  size_t splits = 0;              // wall edges split (each adds 2 wall triangles, shared by 2 volumes)
+  size_t displaced = 0;           // wall vertices moved off their wall
+  double max_displacement = 0;    // pattern units
+  size_t reduced_volumes = 0;     // volumes whose relief was halved (or removed) because they crossed themselves
+};
+
+// Relief on the walls that two volumes share. Only the interior of such a
+// wall moves: its vertices on the surface's and the bottom's planes (the
+// caps stay the same planar triangles), at chain ends and junctions, and on
+// walls bordering the uncracked rest stay where they are. The walls are
+// first refined by splitting their longest inner edges at their midpoints,
+// longest first, while the pattern's wall triangles (as the OBJ counts them)
+// stay within `wall_budget` (0: no budget) and edges are longer than half
+// the scale; then each movable vertex goes horizontally along its wall's
+// normal by seeded gradient noise of its position (two octaves; Perlin 2002,
+// "Improving noise"): a pure function of the position and the seed, so
+// walls meeting at a junction agree. The displacement is bounded by a third
+// of the vertex's distance to the other walls of both volumes it belongs
+// to; a volume that still crosses itself (CGAL's self-intersection test, as
+// crackmesh's --walls auto uses it) has the relief of its vertices halved,
+// up to 6 times, then removed: no crossing volume comes out of a valid one.
+// Both neighbours use each moved vertex, so the volumes still tile exactly:
+// the total volume is unchanged, each volume's volume and centroid are
+// recomputed. Deterministic. Throws Error(Usage) for a negative or
+// non-finite amplitude or a scale that is not positive.
+LoftedPattern roughen_walls(const LoftedPattern& lp, const Roughness& r, size_t wall_budget,
+                            RoughnessStats* stats = nullptr);
+
+}  // namespace crackkit
