@@ -118,11 +118,11 @@ LoftedPattern roughen_walls(const LoftedPattern& lp, const Roughness& r, size_t 
   }
   auto same_pair = [&](const Face& a, const Face& b) { return a.vol[0] == b.vol[0] && a.vol[1] == b.vol[1]; };
 
-  // Refinement: longest-edge bisection (Rivara 1984) of the walls, the
-  // longest wall edge first, globally: when an edge comes up every longer
-  // one is split already, so it is the longest edge of each wall triangle
-  // it borders and the triangles keep their shape (angles at least half the
-  // smallest they had). Every triangle on the edge is bisected (a junction
+  // Refinement: longest-edge bisection (Rivara 1984) of the shared walls,
+  // the longest of their edges first, globally: when an edge comes up every
+  // longer one is split already, so it is the longest edge of each shared
+  // wall triangle it borders and those keep their shape (angles at least
+  // half the smallest they had). Every triangle on the edge is bisected (a junction
   // edge has 3 or more; a cap triangle on a cap-level edge is halved in its
   // plane), so the mesh stays conforming and each volume closed; the new
   // vertex is one vertex for all of them. Triangles are kept as vol[0]
@@ -150,8 +150,14 @@ LoftedPattern roughen_walls(const LoftedPattern& lp, const Roughness& r, size_t 
     if (a > b) std::swap(a, b);
     pq.push({length(P[a] - P[b]), a, b});
   };
+  // Only edges of shared walls are split (the relief is only there); a
+  // triangle on the uncracked rest or a cap that holds such an edge is halved
+  // with it, in its plane.
+  auto on_shared = [&](const std::vector<uint32_t>& ts) {
+    return std::any_of(ts.begin(), ts.end(), [&](uint32_t t) { return faces[origin[t]].shared(); });
+  };
   for (const auto& [e, ts] : on_edge)
-    if (std::any_of(ts.begin(), ts.end(), [&](uint32_t t) { return weight(t) > 0; }))
+    if (on_shared(ts))
       push(static_cast<uint32_t>(e >> 32), static_cast<uint32_t>(e & 0xffffffffu));
   size_t walls_now = lp.wall_triangles, added_walls = 0;
   const double min_len = 0.5 * r.scale;
@@ -184,10 +190,8 @@ LoftedPattern roughen_walls(const LoftedPattern& lp, const Roughness& r, size_t 
       on_edge[edge_key(x, m)].push_back(t);
       on_edge[edge_key(m, y)].push_back(t2);
       on_edge[edge_key(m, p)] = {t, t2};
-      if (weight(t) > 0) {
-        push(m, p);
-        added_walls += 1;
-      }
+      if (faces[origin[t]].shared()) push(m, p);
+      if (weight(t) > 0) ++added_walls;
     }
     push(c.a, m), push(m, c.b);
     walls_now += cost;

@@ -16,11 +16,14 @@ struct LoftedPattern;  // crackkit/crackmesh.hpp
 // the library's.
 struct Roughness {
   double amplitude = 0;  // largest displacement off the wall; 0 = off (the pattern unchanged, bit for bit)
-  double scale = 0.025;  // wavelength of the relief's coarsest octave
+  double scale = 0.05;   // wavelength of the relief's coarsest octave
   uint64_t seed = 1;
 };
-inline constexpr double kDefaultRoughness = 0.003;
-inline constexpr double kDefaultRoughnessScale = 0.025;
+// Off by default: the relief fills the wall budget (every pattern's walls
+// refined up to it), which costs the plate's real-time fracture (measured in
+// docs/crackmesh.md, "Roughness"); --roughness turns it on.
+inline constexpr double kDefaultRoughness = 0;
+inline constexpr double kDefaultRoughnessScale = 0.05;
 
 struct RoughnessStats {
   size_t splits = 0;              // wall edges split (each adds 2 wall triangles, shared by 2 volumes)
@@ -33,10 +36,11 @@ struct RoughnessStats {
 // wall moves: its vertices on the surface's and the bottom's planes (the
 // caps stay the same planar triangles), at chain ends and junctions, and on
 // walls bordering the uncracked rest stay where they are. The walls are
-// first refined by splitting their longest inner edges at their midpoints,
-// longest first, while the pattern's wall triangles (as the OBJ counts them)
-// stay within `wall_budget` (0: no budget) and edges are longer than half
-// the scale; then each movable vertex goes horizontally along its wall's
+// first refined by longest-edge bisection of their edges (a triangle of a
+// cap or of the uncracked rest's walls on such an edge is halved in its
+// plane), longest first, while the pattern's wall triangles (as the OBJ
+// counts them) stay within `wall_budget` (0: no budget) and edges are longer
+// than half the scale; then each movable vertex goes horizontally along its wall's
 // normal by seeded gradient noise of its position (two octaves; Perlin 2002,
 // "Improving noise"): a pure function of the position and the seed, so
 // walls meeting at a junction agree. The displacement is bounded by a third
