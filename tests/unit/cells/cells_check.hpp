@@ -109,6 +109,23 @@ inline void rings_simple(const CellsDoc& d, const std::string& what) {
     }
 }
 
+// One layer from chains given as polylines (shared points merge by position).
+inline PslgLayer layer_of(const std::vector<std::vector<Vec2>>& chains, int index, double depth) {
+  PslgLayer L;
+  L.index = index;
+  L.depth = depth;
+  std::map<std::pair<double, double>, int> id;
+  auto vid = [&](Vec2 p) {
+    auto [it, fresh] = id.emplace(std::make_pair(p.x, p.y), static_cast<int>(L.vertices.size()));
+    if (fresh) L.vertices.push_back(p);
+    return it->second;
+  };
+  for (size_t c = 0; c < chains.size(); ++c)
+    for (size_t i = 0; i + 1 < chains[c].size(); ++i)
+      L.edges.push_back({vid(chains[c][i]), vid(chains[c][i + 1]), static_cast<int>(c)});
+  return L;
+}
+
 struct LoftSummary {
   double total = 0;
   int shared_walls = 0;

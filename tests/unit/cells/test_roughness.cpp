@@ -50,19 +50,7 @@ CellsDoc lofted_cells() {
     // Two cracks across, bent in the middle by the layer.
     chains.push_back({{0, l1}, {double(n) / 2, 12.0 + k}, {double(n), r1}});
     chains.push_back({{0, l2}, {double(n) / 2, 20.0 - k}, {double(n), r2}});
-    PslgLayer L;
-    L.index = k;
-    L.depth = 0.05 * k;
-    std::map<std::pair<double, double>, int> id;
-    auto vid = [&](Vec2 q) {
-      auto [it, fresh] = id.emplace(std::make_pair(q.x, q.y), static_cast<int>(L.vertices.size()));
-      if (fresh) L.vertices.push_back(q);
-      return it->second;
-    };
-    for (size_t c = 0; c < chains.size(); ++c)
-      for (size_t i = 0; i + 1 < chains[c].size(); ++i)
-        L.edges.push_back({vid(chains[c][i]), vid(chains[c][i + 1]), static_cast<int>(c)});
-    p.layers.push_back(std::move(L));
+    p.layers.push_back(cells_check::layer_of(chains, k, 0.05 * k));
   }
   return volumize(p, "lofted");
 }

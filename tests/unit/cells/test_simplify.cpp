@@ -38,23 +38,6 @@ Poly staircase(int x0, int y0, int x1, double k, int shift = 0) {
   return p;
 }
 
-// One layer from chains given as polylines (shared points merge by position).
-PslgLayer layer_of(const std::vector<Poly>& chains, int index, double depth) {
-  PslgLayer L;
-  L.index = index;
-  L.depth = depth;
-  std::map<std::pair<double, double>, int> id;
-  auto vid = [&](Vec2 p) {
-    auto [it, fresh] = id.emplace(std::make_pair(p.x, p.y), static_cast<int>(L.vertices.size()));
-    if (fresh) L.vertices.push_back(p);
-    return it->second;
-  };
-  for (size_t c = 0; c < chains.size(); ++c)
-    for (size_t i = 0; i + 1 < chains[c].size(); ++i)
-      L.edges.push_back({vid(chains[c][i]), vid(chains[c][i + 1]), static_cast<int>(c)});
-  return L;
-}
-
 // The square [0, n]^2's border as four chains split at the given points,
 // every grid step a point (collinear runs the simplifier must straighten).
 std::vector<Poly> border(int n, const std::vector<Vec2>& on_left, const std::vector<Vec2>& on_right,
@@ -84,7 +67,8 @@ Pslg make_pslg(const std::vector<std::vector<Poly>>& layers, int n) {
   p.depth = 0.1;
   for (size_t c = 0; c < layers[0].size(); ++c) p.chains.push_back({static_cast<int>(c), "crack"});
   for (size_t k = 0; k < layers.size(); ++k)
-    p.layers.push_back(layer_of(layers[k], static_cast<int>(k), 0.1 * k / std::max<size_t>(1, layers.size() - 1)));
+    p.layers.push_back(
+        cells_check::layer_of(layers[k], static_cast<int>(k), 0.1 * k / std::max<size_t>(1, layers.size() - 1)));
   return p;
 }
 
