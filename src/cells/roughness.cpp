@@ -138,8 +138,8 @@ LoftedPattern roughen_walls(const LoftedPattern& lp, const Roughness& r, size_t 
     origin.push_back(f);
     for (int k = 0; k < 3; ++k) on_edge[edge_key(faces[f].v[k], faces[f].v[(k + 1) % 3])].push_back(t);
   }
-  // Wall triangles as the OBJ counts them: a shared one in both volumes.
-  auto weight = [&](uint32_t t) { const Face& f = faces[origin[t]]; return f.cap ? 0 : f.shared() ? 2 : 1; };
+  // Wall triangles as the budget counts them: each once (what a cut meets).
+  auto weight = [&](uint32_t t) { return faces[origin[t]].cap ? 0 : 1; };
   struct Cand {
     double len;
     uint32_t a, b;
@@ -159,7 +159,7 @@ LoftedPattern roughen_walls(const LoftedPattern& lp, const Roughness& r, size_t 
   for (const auto& [e, ts] : on_edge)
     if (on_shared(ts))
       push(static_cast<uint32_t>(e >> 32), static_cast<uint32_t>(e & 0xffffffffu));
-  size_t walls_now = lp.wall_triangles, added_walls = 0;
+  size_t walls_now = lp.unique_wall_triangles, added_walls = 0;
   const double min_len = 0.5 * r.scale;
   while (!pq.empty()) {
     const Cand c = pq.top();

@@ -26,7 +26,7 @@ inline constexpr double kDefaultRoughness = 0;
 inline constexpr double kDefaultRoughnessScale = 0.05;
 
 struct RoughnessStats {
-  size_t splits = 0;              // wall edges split (each adds 2 wall triangles, shared by 2 volumes)
+  size_t splits = 0;              // wall edges split (each halves every triangle on it)
   size_t displaced = 0;           // wall vertices moved off their wall
   double max_displacement = 0;    // pattern units
   size_t reduced_volumes = 0;     // volumes whose relief was halved (or removed) because they crossed themselves
@@ -38,9 +38,9 @@ struct RoughnessStats {
 // walls bordering the uncracked rest stay where they are. The walls are
 // first refined by longest-edge bisection of their edges (a triangle of a
 // cap or of the uncracked rest's walls on such an edge is halved in its
-// plane), longest first, while the pattern's wall triangles (as the OBJ
-// counts them) stay within `wall_budget` (0: no budget) and edges are longer
-// than half the scale; then each movable vertex goes horizontally along its wall's
+// plane), longest first, while the pattern's distinct wall triangles (what
+// crackmesh's wall budget counts) stay within `wall_budget` (0: no budget)
+// and edges are longer than half the scale; then each movable vertex goes horizontally along its wall's
 // normal by seeded gradient noise of its position (two octaves; Perlin 2002,
 // "Improving noise"): a pure function of the position and the seed, so
 // walls meeting at a junction agree. The displacement is bounded by a third

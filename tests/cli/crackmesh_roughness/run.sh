@@ -24,7 +24,7 @@ r, f = json.load(open("rough.json")), json.load(open("flat.json"))
 print("flat has roughness:", "roughness" in f)
 g = r["roughness"]
 print("rough:", sorted(g), "displaced > 0:", g["displaced"] > 0, "splits > 0:", g["splits"] > 0)
-print("within budget:", r["stats"]["wall_triangles"] <= r["simplify"]["wall_budget"],
+print("within budget:", r["stats"]["wall_triangles_unique"] <= r["simplify"]["wall_budget"],
       "more wall triangles:", r["stats"]["wall_triangles"] > f["stats"]["wall_triangles"])
 print("max displacement within amplitude:", g["max_displacement"] <= g["amplitude"])
 print("total volume kept:", abs(r["total_volume"] - f["total_volume"]) <= 1e-9 * f["total_volume"])

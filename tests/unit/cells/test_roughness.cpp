@@ -65,9 +65,10 @@ void check_rough(const LoftedPattern& flat, const LoftedPattern& rough, const Ro
   ASSERT_EQ(rough.volumes.size(), flat.volumes.size()) << what;
   EXPECT_GT(st.displaced, 0u) << what << ": nothing moved";
   EXPECT_LE(st.max_displacement, amplitude * (1 + 1e-12)) << what;
-  if (budget > 0 && flat.wall_triangles <= budget) {
-    EXPECT_LE(rough.wall_triangles, budget) << what;
+  if (budget > 0 && flat.unique_wall_triangles <= budget) {
+    EXPECT_LE(rough.unique_wall_triangles, budget) << what;
   }
+  EXPECT_GE(rough.unique_wall_triangles, flat.unique_wall_triangles + st.splits) << what;
   EXPECT_GE(rough.wall_triangles, flat.wall_triangles + 2 * st.splits) << what;
   // The volumes tile as before: closed, shared walls exact, the same total.
   auto s = cells_check::loft_valid(rough, what);
@@ -157,11 +158,11 @@ TEST(Roughness, LoftedWallsTileAndStayValid) {
   CellsDoc d = lofted_cells();
   LoftedPattern flat = loft_cells(d, "lofted");
   ASSERT_GT(flat.level_z.size(), 2u);
-  for (size_t budget : {size_t{0}, flat.wall_triangles + 40, flat.wall_triangles}) {
+  for (size_t budget : {size_t{0}, flat.unique_wall_triangles + 40, flat.unique_wall_triangles}) {
     RoughnessStats st;
     LoftedPattern rough = roughen_walls(flat, {0.01, 0.05, 3}, budget, &st);
     check_rough(flat, rough, st, 0.01, budget, "lofted, budget " + std::to_string(budget));
-    if (budget == flat.wall_triangles) {
+    if (budget == flat.unique_wall_triangles) {
       EXPECT_EQ(st.splits, 0u);
     }
     if (budget == 0) {
