@@ -579,7 +579,7 @@ Pattern pattern_of(const MeshedPattern& m, const CellsDoc& d) {
   return p;
 }
 
-void run_crackmesh(const MeshOptions& o) {
+void run_crackmesh(const MeshOptions& o, const WarningSink& warn) {
   if (o.library) {
     if (o.inputs.empty()) fail_usage("--library needs at least one PATTERN.json");
     for (const std::string& in : o.inputs) check_not_same_file(in, o.output);
@@ -613,10 +613,9 @@ void run_crackmesh(const MeshOptions& o) {
   params.wall_budget = o.wall_budget;
   params.roughness = o.roughness;
   MeshedPattern best = mesh_pattern(d, file, params);
-  if (!o.quiet) {
-    if (!best.warning.empty()) std::fprintf(stderr, "crackmesh: warning: %s: %s\n", file.c_str(), best.warning.c_str());
-    if (!best.budget_warning.empty())
-      std::fprintf(stderr, "crackmesh: warning: %s: %s\n", file.c_str(), best.budget_warning.c_str());
+  if (warn) {
+    if (!best.warning.empty()) warn(file + ": " + best.warning);
+    if (!best.budget_warning.empty()) warn(file + ": " + best.budget_warning);
   }
   LoftedPattern& lp = best.lp;
   const std::string& walls = best.walls;

@@ -219,7 +219,7 @@ void draw_pslg_png(const Pslg& p, const std::string& path, const std::string& te
 // should that fail too, rect, which encloses any planar set of cracks.
 Pslg enclose_with_fallback(const LayersInput& in, EncloseMode mode, const std::string& fallback,
                            const std::string& file, EncloseStats* stats, EncloseMode* used, std::string* reason,
-                           bool warn) {
+                           const WarningSink& warn) {
   std::vector<EncloseMode> order;
   if (mode == EncloseMode::Clockwise && fallback != "none" && !fallback.empty()) {
     order.push_back(parse_enclose_mode(fallback));
@@ -235,16 +235,14 @@ Pslg enclose_with_fallback(const LayersInput& in, EncloseMode mode, const std::s
     } catch (const CannotEnclose& e) {
       if (attempt >= order.size()) throw;
       EncloseMode fb = order[attempt];
-      if (warn)
-        std::fprintf(stderr, "crackenclose: warning: %s; enclosing with --mode %s instead\n", e.message().c_str(),
-                     enclose_mode_name(fb));
+      if (warn) warn(e.message() + "; enclosing in mode " + enclose_mode_name(fb) + " instead");
       if (reason && reason->empty()) *reason = e.what();
       mode = fb;
     }
   }
 }
 
-void run_crackenclose(const EncloseOptions& o) {
+void run_crackenclose(const EncloseOptions& o, const WarningSink& warn) {
   EncloseMode mode = parse_enclose_mode(o.mode);
   check_not_same_file(o.input, o.output);
   const std::string file = display_name(o.input);
@@ -286,7 +284,7 @@ void run_crackenclose(const EncloseOptions& o) {
   EncloseStats st;
   Pslg p;
   std::string fell_back;
-  p = enclose_with_fallback(in, mode, o.fallback, file, &st, &mode, &fell_back, !o.quiet);
+  p = enclose_with_fallback(in, mode, o.fallback, file, &st, &mode, &fell_back, warn);
   // The texture as seen from the output (paths in outputs are relative to the file that holds them).
   std::string tex_from_input;
   if (!in.texture_path.empty() && o.input != "-") {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "crackkit/error.hpp"
 #include "crackkit/json.hpp"
 #include "crackkit/pattern.hpp"
 #include "crackkit/roughness.hpp"
@@ -127,9 +128,8 @@ struct MeshOptions {
   // coarser tolerances are tried; 0 = no budget.
   size_t wall_budget = kDefaultWallBudget;
   Roughness roughness{kDefaultRoughness, kDefaultRoughnessScale, 1};  // amplitude 0 = off
-  bool quiet = false;
 };
-void run_crackmesh(const MeshOptions& o);
+void run_crackmesh(const MeshOptions& o, const WarningSink& warn);
 
 // OBJ bytes of a lofted pattern (deterministic; shortest round-trip numbers).
 std::string pattern_obj_bytes(const LoftedPattern& p, const std::vector<std::string>& header);

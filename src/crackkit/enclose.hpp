@@ -87,9 +87,8 @@ struct EncloseOptions {
   // fail too ("none" = fail); the PSLG records the fallback, its reason and
   // the mode used.
   std::string fallback = "extend";
-  bool quiet = false;
 };
-void run_crackenclose(const EncloseOptions& o);
+void run_crackenclose(const EncloseOptions& o, const WarningSink& warn);
 
 // crackenclose's enclosing with its fallbacks: `mode`; when that is clockwise
 // and cannot enclose (CannotEnclose), `fallback` (rect or extend), then rect ("none" or "": no
@@ -98,7 +97,7 @@ void run_crackenclose(const EncloseOptions& o);
 // mode tried throws.
 Pslg enclose_with_fallback(const LayersInput& in, EncloseMode mode, const std::string& fallback,
                            const std::string& file, EncloseStats* stats = nullptr, EncloseMode* used = nullptr,
-                           std::string* reason = nullptr, bool warn = false);
+                           std::string* reason = nullptr, const WarningSink& warn = {});
 
 // --debug-png: each layer's PSLG, edges coloured by kind (crack, join, border,
 // extension, disc), tips marked; over the texture when it can be read.

@@ -1,5 +1,6 @@
 // Errors that carry an exit code and the file they are about (README.md, "Exit codes").
 #pragma once
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -29,5 +30,10 @@ class Error : public std::runtime_error {
 [[noreturn]] inline void fail_write(const std::string& file, const std::string& what) {
   throw Error(Exit::CannotWrite, file, what);
 }
+
+// Where a stage's warnings go: the one sink every run_* driver takes (a tool
+// passes its Tool::warn, which prints "TOOL: warning: ..." unless --quiet);
+// an empty sink drops them.
+using WarningSink = std::function<void(const std::string&)>;
 
 }  // namespace crackkit

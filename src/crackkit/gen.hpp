@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "crackkit/crackmesh.hpp"
+#include "crackkit/error.hpp"
 #include "crackkit/vec.hpp"
 
 namespace crackkit {
@@ -71,7 +72,6 @@ struct GenOptions {
   bool invert = false;
   double threshold = 0.5, simplify = 1.5;
   int min_cell = 16;             // pixels: smaller light regions count as lines
-  bool quiet = false;
 };
 
 // The planar modes, as cells documents ready for crackmesh's loft (pattern
@@ -83,6 +83,6 @@ CellsDoc cutout_cells(const GenOptions& o, std::string& image_sha256);
 
 // The whole tool: options checked (exit 2 for values out of range), the
 // pattern made, written with crackmesh's writer.
-void run_crackgen(const GenOptions& o, const std::vector<std::string>& given);
+void run_crackgen(const GenOptions& o, const std::vector<std::string>& given, const WarningSink& warn);
 
 }  // namespace crackkit

@@ -34,7 +34,7 @@ void in_range(const std::string& opt, double v, double lo, double hi, const std:
 
 }  // namespace
 
-void run_crackgen(const GenOptions& in, const std::vector<std::string>& given_list) {
+void run_crackgen(const GenOptions& in, const std::vector<std::string>& given_list, const WarningSink& warn) {
   GenOptions o = in;
   const std::set<std::string> given(given_list.begin(), given_list.end());
   const std::string& m = o.mode;
@@ -152,8 +152,8 @@ void run_crackgen(const GenOptions& in, const std::vector<std::string>& given_li
         }
     }
   }
-  if (!o.quiet)
-    for (const std::string& w : warnings) std::fprintf(stderr, "crackgen: warning: %s\n", w.c_str());
+  if (warn)
+    for (const std::string& w : warnings) warn(w);
 
   Json pj = make_header("crackkit.pattern", 1, "crackgen");
   pj["texture"] = o.name;

@@ -23,7 +23,6 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--debug-png", o.debug_png, "Also draw every layer's graph (over the texture) into this PNG");
   return tool.run(argc, argv, [&] {
-    o.quiet = tool.quiet();
-    crackkit::run_crackenclose(o);
+    crackkit::run_crackenclose(o, [&](const std::string& w) { tool.warn(w); });
   });
 }

@@ -48,7 +48,6 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--debug-png", o.debug_png, "Also draw an exploded view of the volumes into this PNG");
   return tool.run(argc, argv, [&] {
-    o.quiet = tool.quiet();
     if (!impact.empty()) {
       auto uv = crackkit::parse_number_list(impact, 2, "--impact");
       o.impact = {uv[0], uv[1]};
@@ -56,6 +55,6 @@ int main(int argc, char** argv) {
     std::vector<std::string> given;
     for (const CLI::Option* opt : app.get_options())
       if (opt->count() > 0 && !opt->get_lnames().empty()) given.push_back("--" + opt->get_lnames().front());
-    crackkit::run_crackgen(o, given);
+    crackkit::run_crackgen(o, given, [&](const std::string& w) { tool.warn(w); });
   });
 }

@@ -43,7 +43,6 @@ int main(int argc, char** argv) {
   app.add_flag("--library", o.library, "Write library.json (crackkit.library) over the PATTERN.json files given");
   app.add_option("--debug-png", o.debug_png, "Also draw an exploded view of the volumes into this PNG");
   return tool.run(argc, argv, [&] {
-    o.quiet = tool.quiet();
-    crackkit::run_crackmesh(o);
+    crackkit::run_crackmesh(o, [&](const std::string& w) { tool.warn(w); });
   });
 }

@@ -158,8 +158,7 @@ TEST(PatternIo, InMemoryPatternIsWhatTheFilesGive) {
     MeshOptions o;
     o.inputs = {cells};
     o.output = dir + "/" + name + ".obj";
-    o.quiet = true;
-    run_crackmesh(o);
+    run_crackmesh(o, {});
     const Pattern read = read_pattern(dir + "/" + name + ".json");
     const CellsDoc d = cells_from_json(parse_json(read_file(cells), cells), cells);
     const Pattern mem = pattern_of(mesh_pattern(d, cells, MeshParams{}), d);
