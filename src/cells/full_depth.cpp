@@ -74,15 +74,17 @@ void blockers(const CellsDoc& d, size_t c, size_t to, const std::vector<Vec2>& r
 // It always exists: all chains together give layer below - 1 again, planar.
 std::vector<size_t> swap_group(const CellsDoc& d, size_t c, size_t below) {
   std::vector<char> in(d.chains.size(), 0);
-  std::vector<size_t> group{c}, todo{c}, found;
+  std::vector<size_t> group{c}, frontier{c}, found;
   in[c] = 1;
-  while (!todo.empty()) {
+  while (!frontier.empty()) {
+    // A member's blockers only shrink as the group grows: the ones it had
+    // joined when it did, so only the newest members need asking.
     found.clear();
-    for (size_t g : group)
+    for (size_t g : frontier)
       blockers(d, g, below, d.layers[below - 1].chain_points[g], in, found);
-    todo.clear();
+    frontier.clear();
     for (size_t e : found)
-      if (!in[e]) in[e] = 1, todo.push_back(e), group.push_back(e);
+      if (!in[e]) in[e] = 1, frontier.push_back(e), group.push_back(e);
   }
   return group;
 }
